@@ -1,0 +1,1 @@
+"""Stock TeamBots control systems (teams) and learning controllers, registered as tbsim plugins."""

@@ -1,0 +1,1 @@
+"""Shipped .dsc scenario files (package data)."""

@@ -1,0 +1,5 @@
+"""Allow ``python -m tbsim``."""
+
+from tbsim.cli import main
+
+raise SystemExit(main())

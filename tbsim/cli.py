@@ -1,0 +1,67 @@
+"""The ``tbsim`` command line: one argparse front end that every sub-command joins.
+
+A sub-command lives in ``tbsim/commands/<name>.py`` and exposes ``register(subparsers)``. User
+errors (:class:`tbsim.errors.TbsimError`) are printed as ``FILE:LINE:COL: error: ...`` and give
+exit status 2; nothing a user can type produces a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from tbsim import ACKNOWLEDGEMENT, __version__
+from tbsim.errors import TbsimError
+
+#: Sub-command modules under ``tbsim.commands``, in the order ``--help`` lists them.
+COMMANDS = (
+    "check",
+    "run",
+    "snapshot",
+    "plugins",
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="tbsim",
+        description="TeamBots' TBSim simulator and SoccerBots in Python.",
+        epilog=ACKNOWLEDGEMENT,
+    )
+    parser.add_argument(
+        "--version", action="version", version=f"tbsim {__version__}\n{ACKNOWLEDGEMENT}"
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in COMMANDS:
+        try:
+            module = importlib.import_module(f"tbsim.commands.{name}")
+        except ModuleNotFoundError as exc:  # a command still being built
+            if exc.name != f"tbsim.commands.{name}":
+                raise
+            continue
+        module.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except TbsimError as exc:
+        print(exc.format(), file=sys.stderr)
+        return exc.exit_status
+    except KeyboardInterrupt:
+        print("tbsim: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

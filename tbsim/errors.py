@@ -1,0 +1,67 @@
+"""Errors and warnings that point at a place in a user's file.
+
+Every problem a user can cause (a bad .dsc, an unknown class, a broken option) is reported as
+``FILE:LINE:COL: error: message`` followed by the offending line and a caret, and makes the CLI exit
+with status 2. Code that finds such a problem raises :class:`TbsimError` (or a subclass); the CLI is
+the only place that turns it into text and an exit status.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True, slots=True)
+class SourcePos:
+    """A position in a source file: 1-based line and column."""
+
+    file: str
+    line: int
+    col: int
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}:{self.col}"
+
+
+def _excerpt(source_line: str | None, col: int) -> str:
+    if source_line is None:
+        return ""
+    text = source_line.rstrip("\r\n").expandtabs(1)
+    return f"\n  {text}\n  {' ' * max(col - 1, 0)}^"
+
+
+class TbsimError(Exception):
+    """A user-facing error. ``exit_status`` is what the CLI exits with (2: bad input)."""
+
+    exit_status = 2
+
+    def __init__(self, message: str, pos: SourcePos | None = None, source_line: str | None = None):
+        super().__init__(message)
+        self.message = message
+        self.pos = pos
+        self.source_line = source_line
+
+    def format(self) -> str:
+        where = f"{self.pos}: " if self.pos else ""
+        col = self.pos.col if self.pos else 0
+        return f"{where}error: {self.message}{_excerpt(self.source_line, col)}"
+
+    def __str__(self) -> str:
+        return self.format()
+
+
+@dataclass(frozen=True, slots=True)
+class TbsimWarning:
+    """A deviation or oddity worth telling the user about; it never stops a run unless --strict."""
+
+    message: str
+    pos: SourcePos | None = None
+    source_line: str | None = None
+
+    def format(self) -> str:
+        where = f"{self.pos}: " if self.pos else ""
+        col = self.pos.col if self.pos else 0
+        return f"{where}warning: {self.message}{_excerpt(self.source_line, col)}"
+
+    def __str__(self) -> str:
+        return self.format()

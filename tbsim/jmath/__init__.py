@@ -1,0 +1,45 @@
+"""The math library the simulation computes angles with: ``fast`` (the C library) or ``exact``.
+
+Java's ``Math.atan2``/``acos`` (and, with the reference runs' JVM flags, ``sin``/``cos``) are the
+fdlibm algorithms; Python's :mod:`math` differs from them by one ulp in a few per cent of
+arguments, enough to change a SoccerBots game (spec §0.5). ``exact`` uses tbsim's own fdlibm port
+(:mod:`tbsim.jmath.fdlibm`), bit-identical to Java's StrictMath; ``fast`` uses :mod:`math`.
+
+Simulation code calls the functions through this module (``jm.atan2(y, x)``) so that
+:func:`use` can switch them for the whole process. The kernel calls :func:`use` when it builds a
+world; one process runs one mode at a time.
+"""
+
+from __future__ import annotations
+
+import math as _math
+
+MODES = ("fast", "exact")
+
+sin = _math.sin
+cos = _math.cos
+atan2 = _math.atan2
+acos = _math.acos
+log = _math.log
+sqrt = _math.sqrt  # correctly rounded in both languages; here for symmetry
+
+_mode = "fast"
+
+
+def use(mode: str) -> None:
+    """Select the math library for the whole process: ``"fast"`` or ``"exact"``."""
+    global sin, cos, atan2, acos, log, _mode
+    if mode == "fast":
+        sin, cos, atan2, acos, log = _math.sin, _math.cos, _math.atan2, _math.acos, _math.log
+    elif mode == "exact":
+        from tbsim.jmath import fdlibm
+
+        sin, cos, atan2, acos, log = fdlibm.sin, fdlibm.cos, fdlibm.atan2, fdlibm.acos, fdlibm.log
+    else:
+        raise ValueError(f"unknown math mode {mode!r}; choose one of {', '.join(MODES)}")
+    _mode = mode
+
+
+def mode() -> str:
+    """The math mode in force."""
+    return _mode
