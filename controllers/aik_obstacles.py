@@ -1,0 +1,177 @@
+"""AIKHomoG's angular obstacle list and "free direction" search (stock-teams §7.9).
+
+Each nearby player becomes an :class:`Obstacle`: the pair of headings (left, right) that a robot
+must avoid to pass it with clearance. The obstacles are kept in an ordered list by an insertion
+rule with the original's quirks (an insertion that duplicates elements, merges that carry the
+merged obstacle leftward, removal by object identity). The free direction is the wanted heading,
+or, if the first obstacle covers it, that obstacle's nearer edge.
+
+All angle comparisons are raw (no wrapping): the original mixes atan2 values with headings in
+[0, 2π], and the games depend on exactly those comparisons.
+"""
+
+from __future__ import annotations
+
+from math import sqrt
+
+from tbsim import jmath as jm
+from tbsim.geometry.units import PI
+from tbsim.geometry.vec2 import Vec2
+
+from tbsim.controllers.jsemantics import acos, cos, rad_to_deg_int
+
+RADIUS = 0.06
+#: Clearance radius round a player: (0.06 + 0.06) + 0.02 = 0.13999999999999999 (not 0.14).
+CLEARANCE = RADIUS + RADIUS + 0.02
+#: A player nearer than 2 × 0.06 + 0.02 (= 0.13999999999999999) is always an obstacle.
+NEAR = 2 * RADIUS + 0.02
+#: (1.1 × π) / 2.0 = 1.7278759594743864: the edge angle round a player inside the clearance.
+WIDE = (1.1 * PI) / 2.0
+_HALF_PI = PI / 2.0
+
+
+class Obstacle:
+    """An angular interval (left, right) to keep out of; compared by identity, not value."""
+
+    __slots__ = ("left", "right")
+
+    def __init__(self, left: float, right: float) -> None:
+        self.left = left
+        self.right = right
+
+
+def angle_a(a: float, b: float) -> float:
+    """The unsigned angle between two headings: acos(cos(a − b)), in [0, π]."""
+    return acos(cos(a - b))
+
+
+def obscures(left: float, right: float, a: float) -> bool:
+    """Whether the interval (left, right) covers heading ``a`` (raw comparisons)."""
+    if left * right < 0.0:
+        if left > 0.0:
+            return left > a and a > right
+        return left > a or a > right
+    if left > right:
+        return left > a and a > right
+    return left > a or a > right
+
+
+def compare(o: Obstacle, other: Obstacle) -> int:
+    """0 if the two overlap, else +1 or −1 by which edges are nearer."""
+    if (
+        obscures(o.left, o.right, other.left)
+        or obscures(o.left, o.right, other.right)
+        or obscures(other.left, other.right, o.left)
+        or obscures(other.left, other.right, o.right)
+    ):
+        return 0
+    return 1 if angle_a(o.left, other.right) < angle_a(o.right, other.left) else -1
+
+
+def merge_into(o: Obstacle, other: Obstacle) -> None:
+    """Widen ``o`` by the edges of ``other`` that cover o's edges."""
+    if obscures(other.left, other.right, o.left):
+        o.left = other.left
+    if obscures(other.left, other.right, o.right):
+        o.right = other.right
+
+
+def list_add(obstacles: list[Obstacle], o: Obstacle) -> None:
+    """Insert ``o`` into the ordered list, with the original's duplicating insertion."""
+    if not obstacles:
+        obstacles.append(o)
+        return
+    i = len(obstacles) - 1
+    while i >= 0:
+        tmp = obstacles[i]
+        c = compare(o, tmp)
+        if c < 0:
+            obstacles.insert(i + 1, tmp)
+            if i == 0:
+                obstacles[0] = o
+        elif c > 0:
+            obstacles.insert(i + 1, o)
+            break
+        else:
+            merge_into(tmp, o)
+            if i > 0:
+                for j, item in enumerate(obstacles):
+                    if item is tmp:
+                        del obstacles[j]
+                        break
+                o = tmp
+        i -= 1
+
+
+def _edge_heading(d: float, t: float, p: Vec2, outside: bool) -> float:
+    """Heading of Vec2(d cos t, d sin t), plus ``p`` when the player is outside the clearance."""
+    x = d * jm.cos(t)
+    y = d * jm.sin(t)
+    h = jm.atan2(y, x)
+    if outside:
+        x = x + p.x
+        y = y + p.y
+        if sqrt(x * x + y * y) > 0:
+            h = jm.atan2(y, x)
+    return h
+
+
+def new_obstacle(g: Vec2, p: Vec2) -> Obstacle:
+    """The obstacle that player ``p`` (a centre vector) makes for heading toward ``g``."""
+    cp = g.x * p.y - g.y * p.x
+    d = CLEARANCE
+    pr = p.r
+    outside = pr > d
+    if cp >= 0.0:
+        t1 = g.t - _HALF_PI if outside else p.t - WIDE
+        t2 = g.t + PI if outside else p.t + WIDE
+    else:
+        t1 = g.t + _HALF_PI if outside else p.t + WIDE
+        t2 = g.t + PI if outside else p.t - WIDE
+    h1 = _edge_heading(d, t1, p, outside)
+    h2 = _edge_heading(d, t2, p, outside)
+    if cp >= 0.0:
+        return Obstacle(h2, h1)
+    return Obstacle(h1, h2)
+
+
+def free_direction(
+    goal: Vec2, rng: float, opponents: list[Vec2], mates: list[Vec2]
+) -> tuple[float, list[Obstacle]]:
+    """A heading toward ``goal`` past the players in the way, and the obstacle list it used.
+
+    ``opponents`` and ``mates`` are centre vectors, opponents first (the original's order). A
+    player is in the way when nearer than NEAR, or nearer than ``rng`` and than the goal and
+    closer to the goal than I am.
+    """
+    obstacles: list[Obstacle] = []
+    gx = goal.x
+    gy = goal.y
+    gr = goal.r
+    for players in (opponents, mates):
+        for p in players:
+            pr = p.r
+            if pr < NEAR:
+                list_add(obstacles, new_obstacle(goal, p))
+            elif pr < rng and pr < gr + RADIUS:
+                dx = gx - p.x
+                dy = gy - p.y
+                if sqrt(dx * dx + dy * dy) < gr:
+                    list_add(obstacles, new_obstacle(goal, p))
+    heading = goal.t
+    if obstacles:
+        first = obstacles[0]
+        if obscures(first.left, obstacles[-1].right, heading) and obscures(
+            first.left, first.right, heading
+        ):
+            if angle_a(heading, first.left) < angle_a(first.right, heading):
+                heading = first.left
+            else:
+                heading = first.right
+    return heading, obstacles
+
+
+def obstacle_list_text(obstacles: list[Obstacle]) -> str:
+    """The display form of an obstacle list: {[left,right] [left,right] ...} in degrees."""
+    inner = " ".join(f"[{rad_to_deg_int(o.left)},{rad_to_deg_int(o.right)}]" for o in obstacles)
+    return "{" + inner + "}"

@@ -1,0 +1,97 @@
+"""BasicTeam: a hand-coded team with one positioning rule per player number (stock-teams §5).
+
+Each step a robot works out a few places from its egocentric ball and goal vectors: the *kick
+spot* (0.06 m behind the ball on the line from their goal), the *back spot* (0.3 m behind it),
+points 0.7 m north and south of the back spot, and a *goalie point* halfway between the ball and
+our goal centre. Player 0 (goalie), 1 (midback), 2 (north wing) and 4 (south wing) run to one of
+those by their distance to the ball, and turn away from a teammate closer than 0.3 m; player 3
+(lead forward) goes for the kick spot or the ball and never avoids. Full speed always; kick
+whenever the ball is in the kicker.
+
+Exactness notes: the spots are built exactly as the original builds them (sub, setr, add), since
+their headings depend on sin/cos of the intermediate vector; the goalie point and "away" heading
+are taken as the atan2 / sett results the original's vectors end up with. Only the spot a player
+actually steers to is computed (the others are pure and unused); every sensor call still happens,
+in the original's order. At step 0 the teammate list is empty, so nobody avoids.
+"""
+
+from __future__ import annotations
+
+from tbsim import jmath as jm
+from tbsim.geometry.units import PI, PI2
+from tbsim.geometry.vec2 import Vec2
+from tbsim.kernel.control import OK, ControlSystem
+
+#: Distance of the back spot behind the ball: 0.06 × 5, exactly the double 0.3.
+BACK_DISTANCE = 0.06 * 5
+#: How far the wing points lie north/south of the back spot.
+WING_OFFSET = 0.7
+#: A teammate's surface nearer than this makes players 0, 1, 2 and 4 turn away.
+AVOID_DISTANCE = 0.3
+
+
+def _spot_behind_ball(ball: Vec2, theirgoal: Vec2, distance: float) -> Vec2:
+    """The point ``distance`` behind the ball on the line from their goal (egocentric)."""
+    spot = Vec2(ball.x, ball.y)
+    spot.sub(theirgoal)
+    spot.setr(distance)
+    spot.add(ball)
+    return spot
+
+
+class BasicTeam(ControlSystem):
+    """TeamBots' BasicTeam: fixed roles by player number, no state between steps."""
+
+    robot_kind = "SocSmall"
+
+    def step(self) -> int:
+        robot = self.robot
+        ts = robot.get_time()
+        ball = robot.get_ball(ts)
+        ourgoal = robot.get_our_goal(ts)
+        theirgoal = robot.get_opponents_goal(ts)
+        mates = robot.get_teammates(ts)
+
+        closest = None
+        closest_r = 99999.0
+        for m in mates:
+            if m.r < closest_r:
+                closest = m
+                closest_r = m.r
+
+        n = robot.get_player_number(ts)
+        br = ball.r
+        if n == 3:
+            heading = _spot_behind_ball(ball, theirgoal, 0.06).t if br > 0.3 else ball.t
+        elif n in (0, 1, 2, 4):
+            if closest_r < AVOID_DISTANCE:
+                # away := Vec2(closest.x, closest.y); away.sett(away.t + π)
+                heading = jm.atan2(closest.y, closest.x) + PI
+                while heading > PI2:
+                    heading -= PI2
+                while heading < 0:
+                    heading += PI2
+            elif br > 0.5:
+                if n == 0:
+                    # goaliepos := Vec2(ourgoal + ball); setr(r × 0.5) keeps its heading
+                    heading = jm.atan2(ourgoal.y + ball.y, ourgoal.x + ball.x)
+                else:
+                    back = _spot_behind_ball(ball, theirgoal, BACK_DISTANCE)
+                    if n == 1:
+                        heading = back.t
+                    elif n == 2:
+                        heading = jm.atan2(back.y + WING_OFFSET, back.x)
+                    else:
+                        heading = jm.atan2(back.y - WING_OFFSET, back.x)
+            elif br > (0.1 if n == 0 else 0.3):
+                heading = _spot_behind_ball(ball, theirgoal, 0.06).t
+            else:
+                heading = ball.t
+        else:
+            heading = 0.0  # no role matched (other team sizes): the original's Vec2(0, 0)
+
+        robot.set_steer_heading(ts, heading)
+        robot.set_speed(ts, 1.0)
+        if robot.can_kick(ts):
+            robot.kick(ts)
+        return OK

@@ -1,0 +1,62 @@
+"""Clay: TeamBots' behaviour-composition library (the part the stock soccer teams need).
+
+A behaviour is a graph of nodes evaluated at the robot's time stamp: perceptual nodes read the
+robot's sensors (:mod:`.soccer`), motor-schema nodes turn them into vectors and combine them
+(:mod:`.combinators`), and the caching rules of :mod:`.node` make every node compute at most
+once per step. SchemaDemo (:mod:`tbsim.controllers.schemademo`) is the worked example. New nodes
+(for instance the forage domain's) subclass the bases in :mod:`.node`.
+"""
+
+from tbsim.controllers.clay.combinators import (
+    i_Merge_ba,
+    v_Average_vv,
+    v_Avoid_va,
+    v_LinearAttraction_v,
+    v_Select_vai,
+    v_StaticWeightedSum_va,
+    v_Swirl_vv,
+)
+from tbsim.controllers.clay.node import (
+    MAX_EMBEDDED,
+    BooleanNode,
+    CachedVectorNode,
+    IntNode,
+    Node,
+    VectorArrayNode,
+    VectorNode,
+)
+from tbsim.controllers.clay.soccer import (
+    b_BehindBall_r,
+    b_CanKick_r,
+    v_Ball_r,
+    v_OurGoal_r,
+    v_SweetSpot_r,
+    v_TheirGoal_r,
+    va_Opponents_r,
+    va_Teammates_r,
+)
+
+__all__ = [
+    "MAX_EMBEDDED",
+    "BooleanNode",
+    "CachedVectorNode",
+    "IntNode",
+    "Node",
+    "VectorArrayNode",
+    "VectorNode",
+    "b_BehindBall_r",
+    "b_CanKick_r",
+    "i_Merge_ba",
+    "v_Average_vv",
+    "v_Avoid_va",
+    "v_Ball_r",
+    "v_LinearAttraction_v",
+    "v_OurGoal_r",
+    "v_Select_vai",
+    "v_StaticWeightedSum_va",
+    "v_SweetSpot_r",
+    "v_Swirl_vv",
+    "v_TheirGoal_r",
+    "va_Opponents_r",
+    "va_Teammates_r",
+]

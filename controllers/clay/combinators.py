@@ -1,0 +1,255 @@
+"""Clay's general-purpose motor-schema nodes: attraction, avoidance, swirl, sums, selection.
+
+Each class is named as in Clay and follows stock-teams §6.2 to the bit: vectors are scaled through
+``setr`` (never by multiplying x and y), the persistent ``last`` of Avoid/Swirl/WeightedSum is
+zeroed with ``setr(0)`` so it keeps its previous heading and its signed zeros, and children are
+evaluated in the order written. Children's returned vectors are mutated in place, as in the
+original (they are fresh objects, except SweetSpot's stored vector, which LinearAttraction
+rescales on purpose).
+"""
+
+from __future__ import annotations
+
+import logging
+
+from tbsim.geometry.units import HUGE, PI, best_turn_rad
+from tbsim.controllers.clay.node import (
+    MAX_EMBEDDED,
+    BooleanNode,
+    IntNode,
+    Node,
+    VectorArrayNode,
+    CachedVectorNode,
+    VectorNode,
+    empty_slots,
+)
+
+log = logging.getLogger("tbsim.controllers.clay")
+
+_HALF_PI = PI / 2
+
+
+class v_Average_vv(CachedVectorNode):
+    """The midpoint of two vectors: ``a + b`` with its length halved (via setr, not x/2, y/2)."""
+
+    __slots__ = ("a", "b")
+
+    def __init__(self, a: VectorNode, b: VectorNode) -> None:
+        super().__init__()
+        self.a = a
+        self.b = b
+
+    def update(self, t: int) -> None:
+        last = self.a.value(t)
+        last.add(self.b.value(t))
+        last.setr(last.r * 0.5)
+        self.last = last
+
+
+class v_Avoid_va(CachedVectorNode):
+    """Repulsion from a list of obstacles: full within ``safety``, linear out to ``sphere``.
+
+    Each obstacle's magnitude is −HUGE inside the safety radius, −(sphere − r)/(sphere − safety)
+    inside the sphere, else 0; the list elements are rescaled in place and summed. A sum longer
+    than 1 is cut to the largest single magnitude.
+    """
+
+    __slots__ = ("sphere", "safety", "obstacles")
+
+    def __init__(self, sphere: float, safety: float, obstacles: VectorArrayNode) -> None:
+        super().__init__()
+        if sphere < safety or sphere < 0 or safety < 0:
+            log.warning("v_Avoid_va: illegal parameters")
+            sphere, safety = 1.0, 0.0
+        self.sphere = sphere
+        self.safety = safety
+        self.obstacles = obstacles
+
+    def update(self, t: int) -> None:
+        sphere = self.sphere
+        safety = self.safety
+        last = self.last
+        maxmag = 0.0
+        last.setr(0)
+        for o in self.obstacles.value(t):
+            r = o.r
+            if r < safety:
+                m = -1 * HUGE
+            elif r < sphere:
+                m = (-1 * (sphere - r)) / (sphere - safety)
+            else:
+                m = 0.0
+            o.setr(m)
+            if abs(m) > maxmag:
+                maxmag = abs(m)
+            last.add(o)
+        if last.r > 1.0:
+            last.setr(maxmag)
+
+
+class v_LinearAttraction_v(CachedVectorNode):
+    """Attraction toward a point: 0 inside ``dz``, ramping to 1 at ``cz``, 1 beyond.
+
+    The child's vector is rescaled in place and becomes ``last``.
+    """
+
+    __slots__ = ("cz", "dz", "goal")
+
+    def __init__(self, czr: float, dzr: float, goal: VectorNode) -> None:
+        super().__init__()
+        if czr < dzr or czr < 0 or dzr < 0:
+            log.warning("v_LinearAttraction_v: illegal parameters")
+            czr, dzr = 1.0, 0.0
+        self.cz = czr
+        self.dz = dzr
+        self.goal = goal
+
+    def update(self, t: int) -> None:
+        g = self.goal.value(t)
+        r = g.r
+        if r < self.dz:
+            m = 0.0
+        elif r < self.cz:
+            m = (r - self.dz) / (self.cz - self.dz)
+        else:
+            m = 1.0
+        g.setr(m)
+        self.last = g
+
+
+class v_Swirl_vv(CachedVectorNode):
+    """Swirl round an obstacle, toward the side of a reference heading.
+
+    If the obstacle lies within 90° of the reference direction (measured as
+    ``−best_turn(ref, obstacle)``), the result is the obstacle vector turned by ±90° away from the
+    reference, with magnitude 1 inside ``safety``, linear to 0 at ``sphere``; otherwise zero.
+    The obstacle node is evaluated before the reference node.
+    """
+
+    __slots__ = ("sphere", "safety", "obstacle", "reference")
+
+    def __init__(
+        self, sphere: float, safety: float, obstacle: VectorNode, reference: VectorNode
+    ) -> None:
+        super().__init__()
+        if sphere < safety or sphere < 0 or safety < 0:
+            log.warning("v_Swirl_vv: illegal parameters")
+            sphere, safety = 1.0, 0.0
+        self.sphere = sphere
+        self.safety = safety
+        self.obstacle = obstacle
+        self.reference = reference
+
+    def update(self, t: int) -> None:
+        last = self.last
+        last.setr(0)
+        obs = self.obstacle.value(t)
+        ref = self.reference.value(t).t
+        td = -best_turn_rad(ref, obs.t)
+        if abs(td) < _HALF_PI:
+            if td < 0:
+                obs.sett(obs.t - _HALF_PI)
+            else:
+                obs.sett(obs.t + _HALF_PI)
+            r = obs.r
+            if r < self.safety:
+                m = 1.0
+            elif r < self.sphere:
+                m = (self.sphere - r) / (self.sphere - self.safety)
+            else:
+                m = 0.0
+            obs.setr(m)
+            last.add(obs)
+
+
+class v_StaticWeightedSum_va(CachedVectorNode):
+    """The sum of the embedded vectors, each rescaled by its weight (through setr).
+
+    ``embedded`` and ``weights`` have MAX_EMBEDDED slots; the sum stops at the first empty slot.
+    """
+
+    __slots__ = ("embedded", "weights")
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.embedded: list[Node | None] = empty_slots()
+        self.weights: list[float] = [0.0] * MAX_EMBEDDED
+
+    def add_term(self, node: VectorNode, weight: float) -> None:
+        """Put ``node`` with ``weight`` into the first empty slot."""
+        i = self.embedded.index(None)
+        self.embedded[i] = node
+        self.weights[i] = weight
+
+    def update(self, t: int) -> None:
+        last = self.last
+        last.setr(0)
+        embedded = self.embedded
+        weights = self.weights
+        i = 0
+        while i < MAX_EMBEDDED and embedded[i] is not None:
+            tmp = embedded[i].value(t)
+            tmp.setr(tmp.r * weights[i])
+            last.add(tmp)
+            i += 1
+
+
+class v_Select_vai(CachedVectorNode):
+    """The value of the embedded vector node chosen by an integer selector (e.g. a state)."""
+
+    __slots__ = ("selector", "embedded")
+
+    def __init__(self, selector: IntNode) -> None:
+        super().__init__()
+        self.selector = selector
+        self.embedded: list[Node | None] = empty_slots()
+
+    def update(self, t: int) -> None:
+        choice = abs(self.selector.value(t))
+        if choice < MAX_EMBEDDED:
+            node = self.embedded[choice]
+            if node is not None:
+                self.last = node.value(t)
+            else:
+                log.warning("v_Select_vai: illegal selection: %d null.", choice)
+        else:
+            log.warning("v_Select_vai: illegal selection: %d out of range.", choice)
+
+
+class i_Merge_ba(IntNode):
+    """Booleans packed into an integer, the first slot most significant (a state number).
+
+    Its cache differs from the vector nodes': it recomputes whenever ``t`` differs from the last
+    time stamp, which starts at −1, so it *is* evaluated at ``t = 0``.
+    """
+
+    __slots__ = ("lasttime", "val", "embedded")
+
+    def __init__(self) -> None:
+        self.lasttime = -1
+        self.val = 0
+        self.embedded: list[BooleanNode | None] = empty_slots()  # type: ignore[assignment]
+
+    def value(self, t: int) -> int:
+        if t != self.lasttime:
+            self.val = 0
+            self.lasttime = t
+            embedded = self.embedded
+            if embedded[0] is not None:
+                self.val = embedded[0].int_value(t)
+            i = 1
+            while i < MAX_EMBEDDED and embedded[i] is not None:
+                self.val = self.val * 2 + embedded[i].int_value(t)
+                i += 1
+        return self.val
+
+
+__all__ = [
+    "i_Merge_ba",
+    "v_Average_vv",
+    "v_Avoid_va",
+    "v_LinearAttraction_v",
+    "v_Select_vai",
+    "v_StaticWeightedSum_va",
+    "v_Swirl_vv",
+]

@@ -1,0 +1,31 @@
+"""The stock TeamBots SoccerBots teams, registered as a tbsim plugin under their .dsc names.
+
+``robocup.dsc`` names them bare (``AIKHomoG``, ``SchemaDemo``, ...), as TeamBots found them on its
+class path, so they are registered under exactly those names.
+"""
+
+from __future__ import annotations
+
+from tbsim.plugins import hookimpl
+
+from tbsim.controllers.aikhomog import AIKHomoG
+from tbsim.controllers.basicteam import BasicTeam
+from tbsim.controllers.gotoball import GoToBall
+from tbsim.controllers.kechze import Kechze
+from tbsim.controllers.schemademo import SchemaDemo
+
+#: .dsc name → control-system class, in the spec's priority order.
+STOCK_TEAMS = {
+    "GoToBall": GoToBall,
+    "BasicTeam": BasicTeam,
+    "SchemaDemo": SchemaDemo,
+    "AIKHomoG": AIKHomoG,
+    "Kechze": Kechze,
+}
+
+
+@hookimpl
+def tbsim_register(register):  # type: ignore[no-untyped-def]
+    """Register every stock team as a ``control`` factory."""
+    for name, cls in STOCK_TEAMS.items():
+        register("control", name, cls)
