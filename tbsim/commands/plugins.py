@@ -1,0 +1,31 @@
+"""``tbsim plugins``: every registered name, its kind and where it came from."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("plugins", help="list registered objects, robots and control systems")
+    p.add_argument("--path", action="append", default=[], metavar="DIR")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=plugins)
+
+
+def plugins(args: argparse.Namespace) -> int:
+    from tbsim.plugins import build_registry
+
+    registry = build_registry(paths=args.path)
+    rows = [
+        {"kind": r.kind, "name": r.name, "origin": r.origin, "alias_of": r.alias_of}
+        for r in registry.entries()
+    ]
+    if args.json:
+        print(json.dumps(rows, indent=2))
+        return 0
+    width = max((len(r["name"]) for r in rows), default=4)
+    for r in rows:
+        alias = f"  (alias of {r['alias_of']})" if r["alias_of"] else ""
+        print(f"{r['kind']:<8} {r['name']:<{width}}  {r['origin']}{alias}")
+    return 0

@@ -1,0 +1,206 @@
+"""The TBSim kernel: fixed-step loop, trials, timeout, and the control-system lifecycle (spec §3).
+
+One step, in this order: every control system's ``step()`` (file order), then every object's
+``step(dt_ms, world)`` (file order), then the end-of-trial test (made *before* time advances):
+``timeout > 0 and sim_time >= timeout`` or every control system returned DONE in this step. So a
+600,000 ms game at 50 ms steps has 12,001 steps. Later trials rebuild the world from scratch with
+the seed counter continuing, and start at kernel time Δ, so they have one step fewer.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING, Any
+
+from tbsim import jmath
+from tbsim.errors import TbsimError
+from tbsim.kernel.control import DONE
+from tbsim.kernel.loader import ControllerError, build_world, team_traceback
+from tbsim.kernel.results import RunResult, TrialResult
+from tbsim.kernel.world import World
+from tbsim.plugins.registry import Registry
+
+if TYPE_CHECKING:
+    from tbsim.dsc.model import Scene
+
+#: The math mode used when none is asked for (see README, "Exact and fast math").
+DEFAULT_MATH = "exact"
+
+
+class Kernel:
+    """Runs a scene: ``Kernel(scene).run()`` plays every trial and returns a :class:`RunResult`.
+
+    ``seed``, ``timeout``, ``trials`` override the scene's settings; ``options`` are extra
+    string options every control system sees (after the scene's ``dictionary``).
+    """
+
+    def __init__(
+        self,
+        scene: "Scene",
+        *,
+        registry: Registry | None = None,
+        math: str = DEFAULT_MATH,
+        seed: int | None = None,
+        timeout: int | None = None,
+        trials: int | None = None,
+        options: Mapping[str, str] | None = None,
+        plugin_manager: Any = None,
+    ) -> None:
+        if math not in jmath.MODES:
+            raise TbsimError(f"unknown math mode {math!r}; choose one of {', '.join(jmath.MODES)}")
+        if registry is None:
+            from tbsim.plugins import build_registry
+
+            registry = build_registry(plugin_manager)
+        self.scene = scene
+        self.registry = registry
+        self.pm = plugin_manager or getattr(registry, "plugin_manager", None)
+        self.math = math
+        s = scene.settings
+        self.seed = s.seed if seed is None else int(seed)
+        self.timeout = s.timeout if timeout is None else int(timeout)
+        self.timestep = int(s.timestep)
+        n = s.trials if trials is None else int(trials)
+        self.trials = max(1, n)
+        self.options = dict(options or {})
+        if self.timestep <= 0:
+            raise TbsimError(
+                f"timestep is {self.timestep} ms: it must be positive "
+                "(TeamBots would loop forever without advancing time)",
+                scene.settings_pos("timestep") if hasattr(scene, "settings_pos") else None,
+            )
+        self._next_seed = self.seed
+        self.world: World | None = None
+        self.trial = -1
+        self.sim_time = 0
+        self.steps = 0
+        self.result = RunResult(scene.path, self.seed, math)
+
+    # -- lifecycle -------------------------------------------------------------------------
+    def _hook(self, name: str, **kwargs: Any) -> None:
+        if self.pm is not None:
+            getattr(self.pm.hook, name)(**kwargs)
+
+    def start_trial(self) -> World:
+        """Build the world for the next trial and call every control system's trial_start()."""
+        jmath.use(self.math)
+        self.trial += 1
+        world, self._next_seed = build_world(self.scene, self.registry, self._next_seed, self.options)
+        self.world = world
+        self.sim_time = 0 if self.trial == 0 else self.timestep
+        self.steps = 0
+        if self.trial == 0:
+            self._hook("tbsim_scene_loaded", scene=self.scene, kernel=self)
+        for c in world.controllers:
+            self._call(c, "trial_start")
+        self._hook("tbsim_trial_start", kernel=self, trial=self.trial)
+        return world
+
+    def end_trial(self) -> TrialResult:
+        """Call trial_end() on every control system and record the trial's result."""
+        world = self.world
+        assert world is not None
+        for c in world.controllers:
+            self._call(c, "trial_end")
+        report: dict[str, Any] = {}
+        for obj in world.objects:
+            rep = getattr(obj, "report", None)
+            if rep is not None:
+                for k, v in rep().items():
+                    report.setdefault(k, v)
+        result = TrialResult(self.trial, self.steps, self.sim_time, report)
+        self.result.trials.append(result)
+        self._hook("tbsim_trial_end", kernel=self, trial=self.trial, result=result)
+        return result
+
+    def quit(self) -> None:
+        if self.world is not None:
+            for c in self.world.controllers:
+                self._call(c, "quit")
+
+    def _call(self, c: Any, method: str) -> Any:
+        try:
+            return getattr(c, method)()
+        except Exception as exc:
+            raise self._controller_error(c, exc, method) from exc
+
+    def _controller_error(self, c: Any, exc: BaseException, where: str) -> ControllerError:
+        robot = c.robot
+        e = self.scene.entities[robot.id]
+        return ControllerError(
+            f"control system {e.control_class} of robot {robot.id} raised "
+            f"{type(exc).__name__} in {where}() at step {self.steps} (t = {self.sim_time} ms): {exc}",
+            e.control_pos,
+            team_traceback(exc),
+        )
+
+    # -- stepping --------------------------------------------------------------------------
+    def run_trial(self, max_steps: int | None = None, on_step: Callable[["Kernel"], None] | None = None) -> bool:
+        """Step the current trial until it ends (True) or ``max_steps`` steps ran (False)."""
+        world = self.world
+        assert world is not None
+        ctrls = world.controllers
+        movers = world.movers
+        dt = self.timestep
+        timeout = self.timeout
+        t = self.sim_time
+        steps = self.steps
+        limit = -1 if max_steps is None else steps + max_steps
+        step_hook = None
+        if self.pm is not None and self.pm.hook.tbsim_step_end.get_hookimpls():
+            step_hook = self.pm.hook.tbsim_step_end
+        c = None
+        ended = False
+        try:
+            while steps != limit:
+                world.sim_time = t
+                done = True
+                for c in ctrls:
+                    if c.step() != DONE:
+                        done = False
+                c = None
+                for o in movers:
+                    o.step(dt, world)
+                steps += 1
+                if step_hook is not None or on_step is not None:
+                    self.steps = steps
+                    self.sim_time = t
+                    if step_hook is not None:
+                        step_hook(kernel=self)
+                    if on_step is not None:
+                        on_step(self)
+                if (timeout > 0 and t >= timeout) or done:
+                    ended = True
+                    break
+                t += dt
+        except TbsimError:
+            raise
+        except Exception as exc:
+            self.steps = steps
+            self.sim_time = t
+            if c is not None:
+                raise self._controller_error(c, exc, "step") from exc
+            raise
+        self.steps = steps
+        self.sim_time = t
+        return ended
+
+    def step(self) -> bool:
+        """Run one step of the current trial; True if that step ended the trial."""
+        return self.run_trial(max_steps=1)
+
+    def run(self) -> RunResult:
+        """Play every trial to its end and return the results."""
+        if self.timeout <= 0:
+            raise TbsimError(
+                f"{self.scene.path}: the scene sets no timeout, so a headless run would never end "
+                "(TeamBots would run forever); pass --timeout MS"
+            )
+        try:
+            for _ in range(self.trials):
+                self.start_trial()
+                self.run_trial()
+                self.end_trial()
+        finally:
+            self.quit()
+        return self.result

@@ -1,0 +1,1 @@
+"""Simulated objects: the protocol and the domain-independent built-ins."""

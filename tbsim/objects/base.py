@@ -1,0 +1,102 @@
+"""The simulated-object protocol (TeamBots' ``SimulatedObject``, spec §4).
+
+Every world object is created by its class's no-argument constructor and then ``init``-ed by the
+loader with its .dsc numbers, a unique ``id`` (its index in the world, file order) and a seed.
+Each step the kernel calls ``step(dt_ms, world)`` on every object in file order; objects resolve
+their own collisions against the others' current state (there is no global solver).
+
+Positions are kept as plain floats ``x, y`` for speed; :meth:`closest_point` and
+:meth:`get_center` build TeamBots ``Vec2`` results on demand. ``closest_dist`` is the length
+of the closest-point vector without building it (the hot physics loops use it).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from tbsim.geometry.vec2 import Vec2
+
+if TYPE_CHECKING:
+    from tbsim.kernel.world import World
+    from tbsim.render.canvas import Canvas
+
+FAR = 99999999.0
+
+
+class SimulatedObject:
+    """Base class with the original's defaults: static, invisible to pushing, no collisions."""
+
+    is_obstacle = False
+    is_pushable = False
+    is_pickupable = False
+    is_robot = False
+    #: True when ``step`` does something; the kernel skips the step of static objects.
+    has_dynamics = False
+    #: Java class name, for messages.
+    java_name = "SimulatedObject"
+
+    x = 0.0
+    y = 0.0
+    theta = 0.0
+    radius = 0.0
+    fg = 0x000000
+    bg = 0x000000
+    vision_class = 0
+    id = -1
+    seed = 0
+
+    def init(self, x: float, y: float, theta: float, radius: float, fg: int, bg: int,
+             vision_class: int, id: int, seed: int) -> None:
+        """Called once by the loader (TeamBots' ``init``)."""
+        self.x = x
+        self.y = y
+        self.theta = theta
+        self.radius = radius
+        self.fg = fg
+        self.bg = bg
+        self.vision_class = vision_class
+        self.id = id
+        self.seed = seed
+
+    def step(self, dt_ms: int, world: "World") -> None:
+        """Advance the dynamics by ``dt_ms`` milliseconds (TeamBots' ``takeStep``)."""
+
+    def closest_point(self, fx: float, fy: float) -> Vec2:
+        """Vector from (fx, fy) to the nearest point of this object's surface."""
+        v = Vec2(self.x, self.y)
+        v.sub(Vec2(fx, fy))
+        return v
+
+    def closest_dist(self, fx: float, fy: float) -> float:
+        """Length of :meth:`closest_point` (same bits), without building vectors."""
+        return self.closest_point(fx, fy).r
+
+    def get_center(self, fx: float, fy: float) -> Vec2:
+        v = Vec2(self.x, self.y)
+        v.sub(Vec2(fx, fy))
+        return v
+
+    def get_position(self) -> Vec2:
+        return Vec2(self.x, self.y)
+
+    def push(self, d: Vec2, v: Vec2) -> None:
+        """Displace by ``d`` and take velocity ``v`` (movable objects only)."""
+
+    def pick_up(self, holder: object) -> None:
+        """Gripper support (foraging)."""
+
+    def put_down(self, x: float, y: float) -> None:
+        """Gripper support (foraging)."""
+
+    def receive(self, message: object) -> None:
+        """Communication sink; only robots keep messages."""
+
+    def quit(self) -> None:
+        """Clean up (not called by the headless kernel, as in TeamBots)."""
+
+    def draw(self, canvas: "Canvas") -> None:
+        """Draw this object (world coordinates)."""
+
+    def state_text(self) -> str:
+        """What the ``view_object_info`` flag shows next to the object."""
+        return ""

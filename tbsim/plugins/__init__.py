@@ -1,0 +1,100 @@
+"""tbsim's plugin system, on pluggy.
+
+* Built-in objects and stock teams are plugins like any other (:data:`BUILTIN_PLUGINS`).
+* Installed packages join through the ``tbsim.plugins`` entry-point group; set
+  ``TBSIM_DISABLE_PLUGIN_AUTOLOAD=1`` to skip them.
+* ``--path DIR`` (repeatable) lets modules in DIR provide control systems, like Java's class path.
+
+A plugin module implements hooks from :mod:`tbsim.plugins.hookspecs` with :data:`hookimpl`::
+
+    from tbsim.plugins import hookimpl
+
+    @hookimpl
+    def tbsim_register(register):
+        register("control", "myteams.Striker", Striker)
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+from collections.abc import Iterable, Sequence
+
+import pluggy
+
+from tbsim.plugins import hookspecs
+from tbsim.plugins.registry import Registration, Registry
+
+hookimpl = pluggy.HookimplMarker("tbsim")
+
+ENTRY_POINT_GROUP = "tbsim.plugins"
+AUTOLOAD_ENV = "TBSIM_DISABLE_PLUGIN_AUTOLOAD"
+
+#: Modules registered before any third-party plugin, in this order.
+BUILTIN_PLUGINS = (
+    "tbsim.soccer.builtins",
+    "tbsim.controllers.stock",
+)
+
+__all__ = [
+    "AUTOLOAD_ENV",
+    "BUILTIN_PLUGINS",
+    "ENTRY_POINT_GROUP",
+    "Registration",
+    "Registry",
+    "build_registry",
+    "hookimpl",
+    "make_plugin_manager",
+]
+
+
+def make_plugin_manager(
+    extra_plugins: Iterable[object] = (), autoload: bool | None = None
+) -> pluggy.PluginManager:
+    """A plugin manager with the built-ins, entry-point plugins (unless disabled) and extras."""
+    pm = pluggy.PluginManager("tbsim")
+    pm.add_hookspecs(hookspecs)
+    for name in BUILTIN_PLUGINS:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name != name:
+                raise
+            continue
+        pm.register(module, name=name)
+    if autoload is None:
+        autoload = os.environ.get(AUTOLOAD_ENV, "") in ("", "0")
+    if autoload:
+        pm.load_setuptools_entrypoints(ENTRY_POINT_GROUP)
+    for plugin in extra_plugins:
+        pm.register(plugin)
+    return pm
+
+
+def _origin(pm: pluggy.PluginManager, plugin: object) -> str:
+    name = pm.get_name(plugin) or getattr(plugin, "__name__", repr(plugin))
+    for dist_plugin, dist in pm.list_plugin_distinfo():
+        if dist_plugin is plugin:
+            return f"{dist.project_name} {dist.version} (entry point {name})"
+    if name in BUILTIN_PLUGINS:
+        return f"built-in ({name})"
+    return name
+
+
+def build_registry(
+    pm: pluggy.PluginManager | None = None, paths: Sequence[str] = ()
+) -> Registry:
+    """Fill a registry from every plugin's ``tbsim_register`` (and ``--path`` directories)."""
+    if pm is None:
+        pm = make_plugin_manager()
+    registry = Registry()
+    for impl in reversed(pm.hook.tbsim_register.get_hookimpls()):
+        registry.set_origin(_origin(pm, impl.plugin))
+        impl.function(register=registry.register)
+    registry.set_origin("<api>")
+    if paths:
+        from tbsim.plugins.pathload import PathLoader
+
+        registry.path_loader = PathLoader(paths)
+    registry.plugin_manager = pm  # type: ignore[attr-defined]
+    return registry

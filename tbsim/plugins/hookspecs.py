@@ -1,0 +1,41 @@
+"""The hooks a tbsim plugin may implement (all prefixed ``tbsim_``).
+
+``tbsim_register`` is how every name a .dsc can use gets into the registry: built-in objects,
+stock teams and third-party plugins all register the same way. The other hooks let observers
+(loggers, recorders, referees) follow a run; they cannot change it.
+"""
+
+from __future__ import annotations
+
+import pluggy
+
+hookspec = pluggy.HookspecMarker("tbsim")
+
+
+@hookspec
+def tbsim_register(register):  # type: ignore[no-untyped-def]
+    """Register names: call ``register(kind, name, factory, aliases=())``.
+
+    ``kind`` is ``"object"`` (simulated objects, also ``linearobject``), ``"robot"`` (robot
+    bodies) or ``"control"`` (control systems). ``factory()`` must return a new instance.
+    """
+
+
+@hookspec
+def tbsim_scene_loaded(scene, kernel):  # type: ignore[no-untyped-def]
+    """A scene was parsed and its world built (ids, seeds, configure() done)."""
+
+
+@hookspec
+def tbsim_trial_start(kernel, trial):  # type: ignore[no-untyped-def]
+    """Trial number ``trial`` (0-based) is about to take its first step."""
+
+
+@hookspec
+def tbsim_step_end(kernel):  # type: ignore[no-untyped-def]
+    """A step has finished (control and physics); ``kernel.sim_time`` is the step's time."""
+
+
+@hookspec
+def tbsim_trial_end(kernel, trial, result):  # type: ignore[no-untyped-def]
+    """Trial ``trial`` ended; ``result`` is its :class:`tbsim.kernel.TrialResult`."""

@@ -1,0 +1,1 @@
+"""The SoccerBots world: the SocSmall robot, the ball/referee and the field."""

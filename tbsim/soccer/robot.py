@@ -1,0 +1,320 @@
+"""The SoccerBots robot ``SocSmallSim``: its physics step and the SocSmall sensor/actuator API.
+
+Physics (spec §5.6, fidelity checklist 4–5, 9–10): a rate-limited turn (2π rad/s), an *instant*
+speed along the new heading, per-axis wall zeroing against x = ±1.37 and y = ±0.7625, the whole
+move rejected within 0.06 of any obstacle's surface, a ball push computed from the *tentative*
+position, and a teleport to the kick-off / receive spot after a goal. The dsc x gives only the side;
+y, theta and the seed are ignored; the spot depends on ``id % 5``.
+
+Sensors (spec §5.4–5.5, stock-teams §3): egocentric vectors in global axes, caches refreshed when
+``t > last`` or ``t == -1`` (so they are empty at t = 0), the vectors built in the original's order
+so that teams see the same bits. The steering and velocity vectors are kept as floats with Vec2
+semantics inlined; results whose bits are already known are not recomputed.
+"""
+
+from __future__ import annotations
+
+from math import sqrt
+from typing import TYPE_CHECKING
+
+from tbsim import jmath as jm
+from tbsim.communication import Message, Transceiver
+from tbsim.geometry.units import PI2, best_turn_rad, clip_rad
+from tbsim.geometry.vec2 import Vec2
+from tbsim.objects.base import SimulatedObject
+from tbsim.soccer.sensors import SocSmallSensors
+
+if TYPE_CHECKING:
+    from tbsim.kernel.world import World
+
+RADIUS = 0.06
+MAX_TRANSLATION = 0.30
+MAX_STEER = PI2
+KICKER_SPEED = 0.50
+KICKER_SPOT_RADIUS = 0.02
+FIELD_X = 1.37
+FIELD_Y = 0.7625
+GOAL_X = 1.37
+
+#: East coordinates of the spots by ``id % 5``; West robots use them with x negated (§5.3).
+KICKOFF_SPOTS = ((1.2, 0.0), (0.5, 0.0), (0.15, 0.5), (0.15, 0.0), (0.15, -0.5))
+RECEIVE_SPOTS = ((1.2, 0.0), (0.5, 0.25), (0.15, 0.5), (0.50, -0.25), (0.15, -0.5))
+
+
+class SocSmallSim(SocSmallSensors, SimulatedObject):
+    """A RoboCup small-size soccer robot (``EDU.gatech.cc.is.abstractrobot.SocSmallSim``)."""
+
+    is_obstacle = True
+    is_robot = True
+    has_dynamics = True
+    robot_kind = "SocSmall"
+    java_name = "EDU.gatech.cc.is.abstractrobot.SocSmallSim"
+
+    RADIUS = RADIUS
+    MAX_TRANSLATION = MAX_TRANSLATION
+    MAX_STEER = MAX_STEER
+    KICKER_SPEED = KICKER_SPEED
+    KICKER_SPOT_RADIUS = KICKER_SPOT_RADIUS
+
+    def init(self, x, y, theta, radius, fg, bg, vision_class, id, seed):  # type: ignore[no-untyped-def]
+        super().init(x, y, theta, RADIUS, fg, bg, vision_class, id, seed)
+        self.east = not (x < 0)
+        self.num = id % 5
+        self.goal_x = -GOAL_X if self.east else GOAL_X  # the goal it attacks
+        self.our_goal_x = GOAL_X if self.east else -GOAL_X
+        sx, sy = (KICKOFF_SPOTS if not self.east else RECEIVE_SPOTS)[self.num]
+        self.x = -sx if not self.east else sx
+        self.y = sy
+        self._aim_steer_at_goal()
+        self.desired_heading = 0.0
+        self.desired_speed = 0.0
+        self.base_speed = MAX_TRANSLATION
+        self.vx = self.vy = self.vt = self.vr = 0.0
+        self.time = 0
+        self.ball = None
+        self.display_string = "blank"
+        self.dictionary = None
+        self.transceiver = Transceiver(self)
+        self.trail: list[tuple[float, float]] = []
+        self._init_sensors()
+        # cache of the velocity/move rebuilt from (steer, speed, dt): see step()
+        self._vkey = None
+
+    def _aim_steer_at_goal(self) -> None:
+        """steer = Vec2(goal) − position: x = gx − px, y = 0.0 − py, t = atan2, r = sqrt."""
+        sx = self.goal_x - self.x
+        sy = 0.0 - self.y
+        self.sx = sx
+        self.sy = sy
+        self.sr = sqrt(sx * sx + sy * sy)
+        self.st = jm.atan2(sy, sx)
+        self._steer_version = getattr(self, "_steer_version", 0) + 1
+
+    def _sett_steer(self, t: float) -> None:
+        """Vec2.sett on the steering vector."""
+        while t > PI2:
+            t -= PI2
+        while t < 0:
+            t += PI2
+        self.st = t
+        r = self.sr
+        self.sy = r * jm.sin(t)
+        self.sx = r * jm.cos(t)
+        self._steer_version += 1
+
+    def bind(self, world: "World") -> None:
+        """Learn the world after loading: the ball, obstacles, pushables, teammates."""
+        self.world = world
+        self._obstacles = [o for o in world.objects if o.is_obstacle and o is not self]
+        self._circles = [o for o in self._obstacles if getattr(o, "circular", False)]
+        self._others = [o for o in self._obstacles if not getattr(o, "circular", False)]
+        self._pushables = [o for o in world.objects if o.is_pushable and o is not self]
+        robots = [o for o in world.objects if o.is_robot]
+        team = [r for r in robots if r.vision_class == self.vision_class]
+        self._player_number = self.id % len(team) if team else 0
+        self.transceiver.bind_team(team, team[0].id if team else 0)
+        self._bind_sensors(world, robots)
+
+    # -- physics ---------------------------------------------------------------------------
+    def step(self, dt_ms: int, world: "World") -> None:
+        ball = self.ball
+        if ball is None:
+            ball = self.ball = world.ball
+            if ball is None:
+                from tbsim.errors import TbsimError
+
+                raise TbsimError(
+                    "SocSmallSim: there is no GolfBallSim object (vision class 3) in the description"
+                )
+        self.time += dt_ms
+        dt = dt_ms / 1000.0
+        # Turn, rate-limited.
+        st = self.st
+        sturn = best_turn_rad(st, self.desired_heading)
+        lim = MAX_STEER * dt
+        if sturn > lim:
+            sturn = lim
+        elif sturn < -lim:
+            sturn = -lim
+        nt = st + sturn
+        if nt != st or nt > PI2 or nt < 0 or not self._steer_synced:
+            self._sett_steer(nt)
+            self._steer_synced = True
+        # Velocity = Vec2(steer.x, steer.y).setr(base · desired); mv = Vec2(v).setr(|v|·dt).
+        s = self.base_speed * self.desired_speed
+        key = (self._steer_version, s if s != 0.0 else repr(s), dt_ms)  # keeps -0.0 apart
+        if key == self._vkey:
+            vx, vy, vt, vr, mvx, mvy = self._vcache
+        else:
+            vt = jm.atan2(self.sy, self.sx)
+            vr = s
+            vy = s * jm.sin(vt)
+            vx = s * jm.cos(vt)
+            if vx == 0.0 and vy == 0.0:
+                mvx = vx
+                mvy = vy
+            else:
+                mt = jm.atan2(vy, vx)
+                mr = sqrt(vx * vx + vy * vy) * dt
+                mvy = mr * jm.sin(mt)
+                mvx = mr * jm.cos(mt)
+            self._vkey = key
+            self._vcache = (vx, vy, vt, vr, mvx, mvy)
+        # Walls, per axis: zero that component of both the velocity and the move.
+        x = self.x
+        y = self.y
+        ppx = x + mvx
+        ppy = y + mvy
+        if ppx + RADIUS > FIELD_X or ppx - RADIUS < -FIELD_X:
+            vx = 0.0
+            vr = sqrt(vy * vy)
+            if vr > 0:
+                vt = jm.atan2(vy, 0.0)
+            mvx = 0.0
+            ppx = x
+        if ppy + RADIUS > FIELD_Y or ppy - RADIUS < -FIELD_Y:
+            vy = 0.0
+            vr = sqrt(vx * vx)
+            if vr > 0:
+                vt = jm.atan2(0.0, vx)
+            mvy = 0.0
+            ppy = y
+        self.vx = vx
+        self.vy = vy
+        self.vt = vt
+        self.vr = vr
+        ppx = x + mvx
+        ppy = y + mvy
+        # Obstacles: reject the whole move if it ends within RADIUS of any obstacle's surface.
+        if mvx != 0.0 or mvy != 0.0 or x == 0.0 or y == 0.0:
+            ok = True
+            for o in self._circles:
+                dx = o.x - ppx
+                dy = o.y - ppy
+                d = sqrt(dx * dx + dy * dy)
+                r = o.radius
+                if d < r or d - r < RADIUS:
+                    ok = False
+                    break
+            if ok:
+                for o in self._others:
+                    if o.closest_dist(ppx, ppy) < RADIUS:
+                        ok = False
+                        break
+            if ok:
+                self.x = ppx
+                self.y = ppy
+        # Push what is in reach of the tentative position (for the ball: its centre).
+        for o in self._pushables:
+            if o.closest_dist(ppx, ppy) < RADIUS:
+                c = o.closest_point(ppx, ppy)
+                c.setr(RADIUS - c.r)
+                v = Vec2.raw(vx, vy, vt, vr)
+                v.sett(c.t)
+                o.push(c, v)
+        # After a goal: teleport to the kick-off or receive spot, steer at the opponents' goal.
+        if not ball.play_ball():
+            self.trail.clear()
+            kick_off = ball.east_kick_off() if self.east else ball.west_kick_off()
+            sx, sy = (KICKOFF_SPOTS if kick_off else RECEIVE_SPOTS)[self.num]
+            self.x = sx if self.east else -sx
+            self.y = sy
+            self._aim_steer_at_goal()
+            self._steer_synced = False
+
+    _steer_synced = False
+
+    # -- actuators -------------------------------------------------------------------------
+    def set_steer_heading(self, t: int, heading: float) -> None:
+        """Turn towards ``heading`` (radians, global) at most MAX_STEER rad/s."""
+        self.desired_heading = clip_rad(heading)
+
+    def reset_steer_heading(self, heading: float) -> None:
+        """Set the heading at once (no rate limit)."""
+        self._sett_steer(clip_rad(heading))
+        self._steer_synced = True
+
+    def set_speed(self, t: int, speed: float) -> None:
+        """Speed as a fraction of the base speed, clipped to [0, 1] (no reverse)."""
+        if speed > 1.0:
+            speed = 1.0
+        elif speed < 0:
+            speed = 0.0
+        self.desired_speed = speed
+
+    def set_base_speed(self, speed: float) -> None:
+        """Base speed in m/s, clipped to [0, MAX_TRANSLATION]."""
+        if speed > MAX_TRANSLATION:
+            speed = MAX_TRANSLATION
+        elif speed < 0:
+            speed = 0.0
+        self.base_speed = speed
+
+    def kick(self, t: int) -> None:
+        """Kick the ball at 0.5 m/s along the heading. Like TeamBots, this does NOT check can_kick."""
+        st = self.st
+        v = Vec2(KICKER_SPEED * jm.cos(st), KICKER_SPEED * jm.sin(st))
+        self.ball.push(Vec2(0.0, 0.0), v)
+
+    def reset_position(self, p: Vec2) -> None:
+        """[quirk] sets x to p.x and then x again to p.y; y never changes."""
+        self.x = p.x
+        self.x = p.y
+
+    def set_display_string(self, s: str) -> None:
+        """Text shown next to the robot when view_robot_state is on."""
+        self.display_string = s
+
+    # -- communication ---------------------------------------------------------------------
+    def broadcast(self, message: Message) -> None:
+        """Send a copy to every teammate (not to yourself). Immediate, unlimited range."""
+        self.transceiver.broadcast(message)
+
+    def unicast(self, id: int, message: Message) -> None:
+        """Send a copy to the teammate in slot ``id`` (its player number)."""
+        self.transceiver.unicast(id, message)
+
+    def multicast(self, ids: list[int], message: Message) -> None:
+        """Send a copy to each slot in ``ids``."""
+        self.transceiver.multicast(ids, message)
+
+    def get_receive_channel(self):  # type: ignore[no-untyped-def]
+        """A new cursor over received messages, starting at the oldest still buffered."""
+        return self.transceiver.buffer.cursor()
+
+    def set_communication_max_range(self, r: float) -> None:
+        """Stored, never applied (as in TeamBots)."""
+        self.transceiver.max_range = r
+
+    def connected(self) -> bool:
+        return True
+
+    def receive(self, message: Message) -> None:
+        self.transceiver.receive(message)
+
+    # -- object protocol -------------------------------------------------------------------
+    circular = True
+
+    def closest_point(self, fx: float, fy: float) -> Vec2:
+        v = Vec2(self.x, self.y)
+        v.sub(Vec2(fx, fy))
+        if v.r < RADIUS:
+            v.setr(0.0)
+        else:
+            v.setr(v.r - RADIUS)
+        return v
+
+    def closest_dist(self, fx: float, fy: float) -> float:
+        dx = self.x - fx
+        dy = self.y - fy
+        d = sqrt(dx * dx + dy * dy)
+        return 0.0 if d < RADIUS else d - RADIUS
+
+    def draw(self, canvas) -> None:  # type: ignore[no-untyped-def]
+        canvas.circle(self.x, self.y, RADIUS, self.fg, self.bg)
+        st = self.st
+        canvas.line(self.x, self.y, self.x + RADIUS * jm.cos(st), self.y + RADIUS * jm.sin(st),
+                    self.bg, 2.0)
+
+    def state_text(self) -> str:
+        return self.display_string

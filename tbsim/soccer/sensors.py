@@ -1,0 +1,198 @@
+"""The SocSmall sensor API of ``SocSmallSim`` (spec §5.4–5.5, stock-teams §3.2).
+
+Kept apart from the physics so each file has one job. Vectors are built exactly as the original
+builds them, because teams see their bits:
+
+* ball and goals: ``Vec2(target)`` minus ``Vec2(position)``: x, y differences, t = atan2, fresh;
+* teammates / opponents: for each robot of the same / another vision class, in file order, the
+  vector to its nearest *surface* point, kept when shorter than the kin range (4 m); the cache
+  holds ``Vec2(d.x, d.y)``. Teammates come back as fresh copies on every call; opponents as the
+  cached list itself (a caller that mutates it changes later calls' results, as in Java);
+* the caches refresh when ``t > last`` or ``t == -1``; they start empty (so at t = 0 a team sees
+  no teammates, opponents or obstacles, and ``get_just_scored`` is 0).
+"""
+
+from __future__ import annotations
+
+from math import sqrt
+from typing import TYPE_CHECKING
+
+from tbsim import jmath as jm
+from tbsim.geometry.vec2 import Vec2
+
+if TYPE_CHECKING:
+    from tbsim.kernel.world import World
+
+RADIUS = 0.06
+KICKER_SPOT_RADIUS = 0.02
+
+
+class SocSmallSensors:
+    """Mixin for :class:`tbsim.soccer.robot.SocSmallSim`: every sensor a team author calls."""
+
+    def _init_sensors(self) -> None:
+        self.kin_range = 4.0
+        self.obstacle_range = 4.0
+        self._mates_last = 0
+        self._mates: list[Vec2] = []
+        self._opps_last = 0
+        self._opps: list[Vec2] = []
+        self._obst_last = 0
+        self._obst: list[Vec2] = []
+        self._scored_last = 0
+        self._scored = 0
+        self._mate_robots: list = []
+        self._opp_robots: list = []
+
+    def _bind_sensors(self, world: "World", robots: list) -> None:
+        vc = self.vision_class
+        self._mate_robots = [r for r in robots if r is not self and r.vision_class == vc]
+        self._opp_robots = [r for r in robots if r.vision_class != vc]
+
+    # -- time and identity -----------------------------------------------------------------
+    def get_time(self) -> int:
+        """Milliseconds of simulated time since this robot was created (0 in the first step)."""
+        return self.time
+
+    def get_id(self, t: int = -1) -> int:
+        """The unique simulation id (index in the world, file order)."""
+        return self.id
+
+    def set_id(self, id: int) -> None:
+        self.id = id
+
+    def get_player_number(self, t: int = -1) -> int:
+        """id % team size (0 is the goalie spot in the stock layout)."""
+        return self._player_number
+
+    def get_dictionary(self):  # type: ignore[no-untyped-def]
+        """The scene's shared ``dictionary`` table (get_string / get_double / get_int)."""
+        return self.dictionary
+
+    def get_foreground_color(self) -> int:
+        return self.fg
+
+    def get_background_color(self) -> int:
+        return self.bg
+
+    def quit(self) -> None:
+        """Does nothing (as in TeamBots)."""
+
+    # -- positions -------------------------------------------------------------------------
+    def get_position(self, t: int = -1) -> Vec2:
+        """Absolute position (a new vector)."""
+        return Vec2(self.x, self.y)
+
+    def get_steer_heading(self, t: int = -1) -> float:
+        """Current heading (radians); [0, 2π] normally, an atan2 value right after a goal."""
+        return self.st
+
+    def get_ball(self, t: int = -1) -> Vec2:
+        """Vector from this robot to the ball's centre (fresh, never cached)."""
+        ball = self.ball
+        if ball is None:
+            return Vec2()
+        v = Vec2(ball.x, ball.y)
+        v.sub(Vec2(self.x, self.y))
+        return v
+
+    def get_our_goal(self, t: int = -1) -> Vec2:
+        """Vector to the centre of the goal this robot defends (negative x means West)."""
+        v = Vec2(self.our_goal_x, 0.0)
+        v.sub(Vec2(self.x, self.y))
+        return v
+
+    def get_opponents_goal(self, t: int = -1) -> Vec2:
+        """Vector to the centre of the goal this robot attacks."""
+        v = Vec2(self.goal_x, 0.0)
+        v.sub(Vec2(self.x, self.y))
+        return v
+
+    # -- kin ---------------------------------------------------------------------------------
+    def _surface_vectors(self, robots: list) -> list[Vec2]:
+        px = self.x
+        py = self.y
+        rng = self.kin_range
+        out = []
+        atan2 = jm.atan2
+        sin = jm.sin
+        cos = jm.cos
+        for o in robots:
+            ox = o.x
+            oy = o.y
+            dx = ox - px
+            dy = oy - py
+            dr = sqrt(dx * dx + dy * dy)
+            t = atan2(dy, dx) if dr > 0 else atan2(oy, ox)
+            nr = 0.0 if dr < RADIUS else dr - RADIUS
+            if nr < rng:
+                out.append(Vec2(nr * cos(t), nr * sin(t)))
+        return out
+
+    def get_teammates(self, t: int) -> list[Vec2]:
+        """Vectors to the nearest surface point of each teammate in range (fresh copies)."""
+        if t > self._mates_last or t == -1:
+            self._mates = self._surface_vectors(self._mate_robots)
+            if t != -1:
+                self._mates_last = t
+        return [Vec2(c.x, c.y) for c in self._mates]
+
+    def get_opponents(self, t: int) -> list[Vec2]:
+        """Vectors to the nearest surface point of each opponent in range (the cached list itself)."""
+        if t > self._opps_last or t == -1:
+            self._opps = self._surface_vectors(self._opp_robots)
+            if t != -1:
+                self._opps_last = t
+        return self._opps
+
+    def set_kin_max_range(self, r: float) -> None:
+        """Range (m) of get_teammates / get_opponents (default 4.0)."""
+        self.kin_range = r
+
+    def get_obstacles(self, t: int) -> list[Vec2]:
+        """Closest-point vectors of every obstacle in range (robots, corners; not the ball)."""
+        if t > self._obst_last or t == -1:
+            px = self.x
+            py = self.y
+            rng = self.obstacle_range
+            found = []
+            for o in self._obstacles:
+                c = o.closest_point(px, py)
+                if c.r < rng:
+                    found.append(c)
+            self._obst = found
+            if t != -1:
+                self._obst_last = t
+        return [c.clone() for c in self._obst]
+
+    def set_obstacle_max_range(self, r: float) -> None:
+        """Range (m) of get_obstacles (default 4.0)."""
+        self.obstacle_range = r
+
+    # -- ball and referee ------------------------------------------------------------------
+    def get_just_scored(self, t: int) -> int:
+        """+1 right after this team scored, −1 right after it conceded, else 0 (cached)."""
+        if t > self._scored_last or t == -1:
+            ball = self.ball
+            if ball is None:
+                v = 0
+            elif self.east:
+                v = -1 if ball.east_kick_off() else (1 if ball.west_kick_off() else 0)
+            else:
+                v = -1 if ball.west_kick_off() else (1 if ball.east_kick_off() else 0)
+            self._scored = v
+            if t != -1:
+                self._scored_last = t
+        return self._scored
+
+    def can_kick(self, t: int = -1) -> bool:
+        """True if the ball centre is within 0.02 m of the point 0.06 m ahead of the robot."""
+        ball = self.ball
+        if ball is None:
+            return False
+        k = Vec2(self.sx, self.sy)
+        k.setr(RADIUS)
+        k.add(Vec2(self.x, self.y))
+        tmp = Vec2(ball.x, ball.y)
+        tmp.sub(k)
+        return tmp.r <= KICKER_SPOT_RADIUS
