@@ -118,11 +118,11 @@ class v_LinearAttraction_v(CachedVectorNode):
 
 
 class v_Swirl_vv(CachedVectorNode):
-    """Swirl round an obstacle, toward the side of a reference heading.
+    """Swirl round an obstacle, on the side where a reference heading lies.
 
-    If the obstacle lies within 90° of the reference direction (measured as
-    ``−best_turn(ref, obstacle)``), the result is the obstacle vector turned by ±90° away from the
-    reference, with magnitude 1 inside ``safety``, linear to 0 at ``sphere``; otherwise zero.
+    With ``td = −best_turn(ref, obstacle.t)``: if |td| < 90°, the result is the obstacle vector
+    turned by +90° (td ≥ 0, reference counter-clockwise of the obstacle) or −90° (td < 0), with
+    magnitude 1 inside ``safety``, falling linearly to 0 at ``sphere``; otherwise a zero vector.
     The obstacle node is evaluated before the reference node.
     """
 
