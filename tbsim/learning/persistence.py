@@ -1,0 +1,315 @@
+"""Saving and loading agents: one ``.npz`` holding weights, coder, RNG and episode state.
+
+Layout (format ``tbsim.learning.agent``, :data:`FORMAT_VERSION`):
+
+* ``format`` / ``format_version`` — identify the file;
+* ``meta`` — one JSON string: algorithm, shape, hyperparameters, coder kind and parameters, RNG
+  state, episode scalars, diagnostics counters and the caller's ``metadata`` (scenario config, action
+  set, tbsim version: the library cannot know these);
+* ``weights`` (n_actions, n_weights); ``trace_idx`` / ``trace_val`` (the sparse store, stored units)
+  and ``last_features`` (the running episode, empty between episodes);
+* ``coder/<name>`` — the coder's learned contents (the IHT's keys and overflow count; a grid has
+  none, its offsets are in ``meta``).
+
+Saves are atomic: the file is written to a temporary file in the same directory, flushed and
+fsync'ed, then moved over the target with :func:`os.replace`. Loading reads and checks everything
+(numpy verifies each member's CRC) and raises :class:`LearningFileError` for a missing, corrupt,
+truncated, newer-format or mismatching file. A load followed by continued learning is bit-identical
+to an uninterrupted run.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+import zipfile
+from typing import Any
+
+import numpy as np
+
+from tbsim.learning.agent_base import Features, LinearAgent
+from tbsim.learning.errors import LearningFileError
+from tbsim.learning.factory import agent_class
+from tbsim.learning.grid import GridTileCoder
+from tbsim.learning.tiles3 import Tiles3Coder
+from tbsim.learning.traces import SparseTraces
+
+__all__ = [
+    "FORMAT_NAME",
+    "FORMAT_VERSION",
+    "CODER_KINDS",
+    "save_agent",
+    "load_agent",
+    "load_into",
+    "read_agent_metadata",
+]
+
+FORMAT_NAME = "tbsim.learning.agent"
+FORMAT_VERSION = 1
+
+#: coder kind -> class able to rebuild it from a saved file
+CODER_KINDS: dict[str, Any] = {GridTileCoder.kind: GridTileCoder, Tiles3Coder.kind: Tiles3Coder}
+
+
+def _coder_state(features: Features) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+    kind = getattr(features, "kind", None)
+    if kind in CODER_KINDS and isinstance(features, CODER_KINDS[kind]):
+        return {"kind": kind, "params": features.coder_params()}, features.coder_arrays()
+    return {"kind": "custom", "repr": repr(features)[:200]}, {}
+
+
+def save_agent(agent: LinearAgent, path: str | os.PathLike[str], *,
+               metadata: dict[str, Any] | None = None) -> None:
+    """Write ``agent`` to ``path`` (used as given; numpy's ``.npz`` suffix is not added).
+
+    ``metadata`` must be JSON-serialisable; it is stored verbatim and can be required to match on
+    load (see :func:`load_agent`). A coder that is not one of :data:`CODER_KINDS` is saved as
+    ``"custom"``: the file then cannot rebuild it and must be loaded with ``features=``.
+    """
+    coder_meta, coder_arrays = _coder_state(agent.features)
+    idx, stored, scale = agent._traces.get_state()
+    bitgen = agent.rng.bit_generator
+    meta = {
+        "algorithm": agent.algorithm,
+        "n_actions": agent.n_actions,
+        "n_weights": agent.n_weights,
+        "hyperparameters": agent.hyperparameters(),
+        "coder": coder_meta,
+        "rng": {"bit_generator": type(bitgen).__name__, "state": bitgen.state},
+        "learning": {"on": agent._learning, "eval_epsilon": agent._eval_epsilon},
+        "episode": {**agent._episode_state(), "trace_scale": scale, "zmin": agent.zmin},
+        "stats": {
+            "episodes": agent.episodes,
+            "steps": agent.steps,
+            "last_td_error": agent.last_td_error,
+            "zmin_raises": agent.zmin_raises,
+        },
+        "metadata": metadata if metadata is not None else {},
+    }
+    try:
+        meta_json = json.dumps(meta, allow_nan=True)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"agent metadata is not JSON-serialisable: {exc}") from exc
+    last_x = agent._x if agent._x is not None else np.zeros(0, dtype=np.intp)
+    arrays = {
+        "format": np.array(FORMAT_NAME),
+        "format_version": np.array(FORMAT_VERSION, dtype=np.int64),
+        "meta": np.array(meta_json),
+        "weights": np.ascontiguousarray(agent.weights),
+        "trace_idx": idx.astype(np.int64),
+        "trace_val": stored,
+        "last_features": np.asarray(last_x, dtype=np.int64),
+    }
+    arrays.update({f"coder/{k}": v for k, v in coder_arrays.items()})
+    _atomic_savez(os.fspath(path), arrays)
+
+
+def _atomic_savez(path: str, arrays: dict[str, np.ndarray]) -> None:
+    directory = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp",
+                               dir=directory)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            np.savez(fh, **arrays)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+    try:  # make the rename itself durable (best effort; not every platform allows it)
+        dir_fd = os.open(directory, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(dir_fd)
+    except OSError:
+        pass
+    finally:
+        os.close(dir_fd)
+
+
+def _read(path: str | os.PathLike[str]) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+    """Read and check the container; return (meta, arrays). Everything is read eagerly."""
+    p = os.fspath(path)
+    try:
+        with np.load(p, allow_pickle=False) as npz:
+            arrays = {name: npz[name] for name in npz.files}
+    except FileNotFoundError:
+        raise LearningFileError(p, "no such file") from None
+    except IsADirectoryError:
+        raise LearningFileError(p, "is a directory, not a saved agent") from None
+    except (zipfile.BadZipFile, EOFError, ValueError, OSError, KeyError) as exc:
+        raise LearningFileError(p, f"not a readable .npz file (corrupt or truncated?): {exc}") from exc
+    if "format" not in arrays or str(arrays["format"]) != FORMAT_NAME:
+        raise LearningFileError(p, f"not a saved tbsim learning agent (no {FORMAT_NAME!r} tag)")
+    try:
+        version = int(arrays["format_version"])
+    except (KeyError, TypeError, ValueError):
+        raise LearningFileError(p, "missing or invalid format_version") from None
+    if version != FORMAT_VERSION:
+        newer = "newer than" if version > FORMAT_VERSION else "different from"
+        raise LearningFileError(
+            p, f"file format version {version} is {newer} the supported version {FORMAT_VERSION}"
+        )
+    missing = [k for k in ("meta", "weights", "trace_idx", "trace_val", "last_features")
+               if k not in arrays]
+    if missing:
+        raise LearningFileError(p, f"incomplete file, missing {', '.join(missing)}")
+    try:
+        meta = json.loads(str(arrays["meta"]))
+        for key in ("algorithm", "n_actions", "n_weights", "hyperparameters", "coder", "rng",
+                    "learning", "episode", "stats", "metadata"):
+            meta[key]
+    except (ValueError, KeyError, TypeError) as exc:
+        raise LearningFileError(p, f"damaged metadata: {exc!r}") from None
+    weights = arrays["weights"]
+    shape = (meta["n_actions"], meta["n_weights"])
+    if weights.dtype != np.float64 or weights.shape != shape:
+        raise LearningFileError(
+            p, f"weights are {weights.dtype}{list(weights.shape)}, expected float64{list(shape)}"
+        )
+    return meta, arrays
+
+
+def read_agent_metadata(path: str | os.PathLike[str]) -> dict[str, Any]:
+    """The JSON part of a saved agent (algorithm, hyperparameters, coder, caller metadata...)."""
+    return _read(path)[0]
+
+
+def _check_required(p: str, meta: dict[str, Any], require: dict[str, Any] | None) -> None:
+    for key, want in (require or {}).items():
+        have = meta["metadata"].get(key, "<absent>")
+        if have != want:
+            raise LearningFileError(p, f"metadata {key!r} is {have!r}, the running config has {want!r}")
+
+
+def _coder_arrays(arrays: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    return {k[len("coder/"):]: v for k, v in arrays.items() if k.startswith("coder/")}
+
+
+def _restore(agent: LinearAgent, p: str, meta: dict[str, Any], arrays: dict[str, np.ndarray]) -> None:
+    """Copy the file's dynamic state into a compatible agent; everything is checked before the
+    agent is touched, so a bad file leaves it unchanged."""
+    try:
+        rng_meta = meta["rng"]
+        bitgen = getattr(np.random, rng_meta["bit_generator"])()
+        bitgen.state = rng_meta["state"]
+        episode = meta["episode"]
+        stats = meta["stats"]
+        missing = set(agent._episode_state()) - set(episode)
+        if missing:
+            raise ValueError(f"episode state lacks {sorted(missing)}")
+        traces = SparseTraces()
+        traces.signed = agent._traces.signed
+        traces.set_state(arrays["trace_idx"], arrays["trace_val"], float(episode["trace_scale"]))
+        idx = arrays["trace_idx"]
+        if idx.size and (int(idx.min()) < 0 or int(idx.max()) >= agent.n_actions * agent.n_weights):
+            raise ValueError("trace index out of range")
+        last_x = arrays["last_features"]
+        x = last_x.astype(np.intp) if last_x.size else None
+        if x is not None and (int(x.min()) < 0 or int(x.max()) >= agent.n_weights):
+            raise ValueError("last features out of range")
+        if bool(episode["in_episode"]) and x is None:
+            raise ValueError("running episode without its last features")
+        counters = (float(episode["zmin"]), int(stats["episodes"]), int(stats["steps"]),
+                    float(stats["last_td_error"]), int(stats["zmin_raises"]))
+        learning_on = bool(meta["learning"]["on"])
+        eval_epsilon = float(meta["learning"]["eval_epsilon"])
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:
+        raise LearningFileError(p, f"damaged agent state: {exc!r}") from None
+    agent._restore_episode_state(episode)
+    agent._traces = traces
+    agent._x = x
+    agent.zmin, agent.episodes, agent.steps, agent.last_td_error, agent.zmin_raises = counters
+    agent.set_learning(learning_on, epsilon=eval_epsilon)
+    agent.weights = arrays["weights"]
+    agent.rng = np.random.Generator(bitgen)
+    agent._uniform = agent.rng.random
+
+
+def _build_coder(p: str, coder_meta: dict[str, Any], arrays: dict[str, np.ndarray]) -> Any:
+    cls = CODER_KINDS.get(coder_meta.get("kind"))
+    if cls is None:
+        raise LearningFileError(
+            p, f"the file's coder is {coder_meta.get('kind')!r}; pass features= to load it"
+        )
+    try:
+        return cls.from_saved(coder_meta["params"], _coder_arrays(arrays))
+    except (KeyError, TypeError, ValueError) as exc:
+        raise LearningFileError(p, f"damaged coder state: {exc!r}") from None
+
+
+def _check_coder(p: str, features: Features, coder_meta: dict[str, Any],
+                 arrays: dict[str, np.ndarray]) -> bool:
+    """A known coder must have the file's parameters, and the file's learned contents must be
+    usable; returns True if ``features`` is such a coder (restore its contents afterwards)."""
+    kind = getattr(features, "kind", None)
+    if kind not in CODER_KINDS or not isinstance(features, CODER_KINDS[kind]):
+        return False  # custom features: nothing to compare
+    if coder_meta.get("kind") != kind:
+        raise LearningFileError(p, f"file coder is {coder_meta.get('kind')!r}, running coder is {kind!r}")
+    have = features.coder_params()
+    want = coder_meta.get("params", {})
+    diff = sorted(k for k in set(have) | set(want) if have.get(k) != want.get(k))
+    if diff:
+        raise LearningFileError(p, f"coder does not match the running one (differs in {', '.join(diff)})")
+    _build_coder(p, coder_meta, arrays)  # validates the contents without touching features
+    return True
+
+
+def load_agent(path: str | os.PathLike[str], features: Features | None = None, *,
+               require: dict[str, Any] | None = None) -> LinearAgent:
+    """Rebuild a saved agent.
+
+    ``features=None`` rebuilds the coder from the file (grid or tiles3). A given coder of a known
+    kind must match the file's parameters (its IHT contents are replaced by the file's); custom
+    features are taken on trust. ``require`` maps metadata keys to the values the running config
+    has (for example the action set); any difference raises :class:`LearningFileError`.
+    """
+    p = os.fspath(path)
+    meta, arrays = _read(p)
+    _check_required(p, meta, require)
+    known_coder = False
+    if features is None:
+        features = _build_coder(p, meta["coder"], arrays)
+    else:
+        known_coder = _check_coder(p, features, meta["coder"], arrays)
+    try:
+        cls = agent_class(meta["algorithm"])
+        agent = cls(meta["n_actions"], meta["n_weights"], features, **meta["hyperparameters"])
+    except (ValueError, TypeError) as exc:
+        raise LearningFileError(p, f"cannot rebuild the agent: {exc}") from None
+    _restore(agent, p, meta, arrays)
+    if known_coder:
+        features.restore_arrays(_coder_arrays(arrays))
+    return agent
+
+
+def load_into(agent: LinearAgent, path: str | os.PathLike[str], *,
+              require: dict[str, Any] | None = None) -> None:
+    """Restore a saved state into ``agent``, which must have the file's algorithm, shape,
+    hyperparameters and coder parameters."""
+    p = os.fspath(path)
+    meta, arrays = _read(p)
+    _check_required(p, meta, require)
+    if meta["algorithm"] != agent.algorithm:
+        raise LearningFileError(p, f"file holds a {meta['algorithm']} agent, not {agent.algorithm}")
+    if (meta["n_actions"], meta["n_weights"]) != (agent.n_actions, agent.n_weights):
+        raise LearningFileError(
+            p, f"file has {meta['n_actions']} actions x {meta['n_weights']} weights, agent has "
+               f"{agent.n_actions} x {agent.n_weights}")
+    have = agent.hyperparameters()
+    want = meta["hyperparameters"]
+    diff = sorted(k for k in set(have) | set(want) if have.get(k) != want.get(k))
+    if diff:
+        raise LearningFileError(p, f"hyperparameters differ from the agent's: {', '.join(diff)}")
+    known_coder = _check_coder(p, agent.features, meta["coder"], arrays)
+    _restore(agent, p, meta, arrays)
+    if known_coder:
+        agent.features.restore_arrays(_coder_arrays(arrays))
