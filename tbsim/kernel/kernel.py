@@ -69,7 +69,12 @@ class Kernel:
                 "(TeamBots would loop forever without advancing time)",
                 scene.settings_pos("timestep") if hasattr(scene, "settings_pos") else None,
             )
-        self._next_seed = self.seed
+        if seed is None:
+            self._next_seed = -1
+            self._seed_resets = dict(getattr(scene, "seed_statements", ()) or ())
+        else:  # as if the file began with `seed N` and had no other seed statement
+            self._next_seed = self.seed
+            self._seed_resets = {}
         self.world: World | None = None
         self.trial = -1
         self.sim_time = 0
@@ -85,7 +90,10 @@ class Kernel:
         """Build the world for the next trial and call every control system's trial_start()."""
         jmath.use(self.math)
         self.trial += 1
-        world, self._next_seed = build_world(self.scene, self.registry, self._next_seed, self.options)
+        resets = self._seed_resets if self.trial == 0 else None  # `seed` is read on the first load only
+        world, self._next_seed = build_world(
+            self.scene, self.registry, self._next_seed, self.options, resets
+        )
         self.world = world
         self.sim_time = 0 if self.trial == 0 else self.timestep
         self.steps = 0

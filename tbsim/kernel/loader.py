@@ -65,8 +65,13 @@ def build_world(
     registry: Registry,
     first_seed: int,
     options: Mapping[str, str] | None = None,
+    seed_resets: Mapping[int, int] | None = None,
 ) -> tuple[World, int]:
-    """Create every object and control system; returns the world and the next seed."""
+    """Create every object and control system; returns the world and the next seed.
+
+    The seed counter starts at ``first_seed``; ``seed_resets`` maps an entity index to the value
+    a ``seed`` statement standing just before it sets (the first load of a run only, §2.8, §3.5).
+    """
     from tbsim.dsc.model import LinearObjectEntity, ObjectEntity, RobotEntity
 
     settings = scene.settings
@@ -82,7 +87,9 @@ def build_world(
             f"{len(scene.entities)} objects: TeamBots loads at most {MAX_OBJECTS}",
             scene.entities[MAX_OBJECTS].pos,
         )
+    resets = seed_resets or {}
     for ident, e in enumerate(scene.entities):
+        seed = resets.get(ident, seed)
         if isinstance(e, RobotEntity):
             factory = registry.resolve("robot", e.robot_class, e.pos, _source_line(scene, e.pos))
             robot = factory()

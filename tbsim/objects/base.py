@@ -30,6 +30,9 @@ class SimulatedObject:
     is_pushable = False
     is_pickupable = False
     is_robot = False
+    #: True when the closest point is "towards the centre, length max(0, dist − radius)", so
+    #: physics loops may compute it inline from ``x``, ``y``, ``radius``
+    circular = False
     #: True when ``step`` does something; the kernel skips the step of static objects.
     has_dynamics = False
     #: Java class name, for messages.

@@ -14,6 +14,8 @@ from tbsim.objects.base import SimulatedObject
 
 class ObstacleSim(SimulatedObject):
     is_obstacle = True
+    #: closest point is towards the centre with length max(0, dist − radius): physics loops inline it
+    circular = True
     java_name = "EDU.gatech.cc.is.simulation.ObstacleSim"
 
     def closest_point(self, fx: float, fy: float) -> Vec2:

@@ -184,11 +184,17 @@ class GolfBallSim(SimulatedObject):
         ppy = self.y + mvy
         # Obstacles: the first one whose closest point from the centre has length <= 0.
         for o in self._obstacles:
-            if o.closest_dist(ppx, ppy) <= 0:
-                n = o.closest_point(ppx, ppy).t
-                mvx = mvy = 0.0
-                self._set_velocity_angle(PI + best_turn_rad(self.vt, n) + n)
-                break
+            if o.circular:  # inlined closest_dist: max(0, dist - r) <= 0
+                dx = o.x - ppx
+                dy = o.y - ppy
+                if sqrt(dx * dx + dy * dy) > o.radius:
+                    continue
+            elif o.closest_dist(ppx, ppy) > 0:
+                continue
+            n = o.closest_point(ppx, ppy).t
+            mvx = mvy = 0.0
+            self._set_velocity_angle(PI + best_turn_rad(self.vt, n) + n)
+            break
         self._add_position(mvx, mvy)
         # Decelerate after the move; the direction is kept.
         speed = self.vr - DECELERATION * dt

@@ -6,6 +6,7 @@ the way a third-party plugin registers its classes.
 
 from __future__ import annotations
 
+from tbsim.kernel.control import ControlSystem
 from tbsim.objects.obstacle import ObstacleInvisibleSim, ObstacleSim
 from tbsim.plugins import hookimpl
 from tbsim.soccer.ball import GolfBallNoiseSim, GolfBallSim
@@ -22,3 +23,14 @@ def tbsim_register(register):  # type: ignore[no-untyped-def]
         register("object", cls.java_name, cls, aliases=(cls.java_name.rsplit(".", 1)[-1],))
     for cls in ROBOTS:
         register("robot", cls.java_name, cls, aliases=(cls.java_name.rsplit(".", 1)[-1],))
+    # TeamBots' own base class: a legal control class in a .dsc that drives nothing (idle robots).
+    register(
+        "control",
+        "EDU.gatech.cc.is.abstractrobot.ControlSystemSS",
+        IdleControlSystem,
+        aliases=("ControlSystemSS", "EDU.gatech.cc.is.abstractrobot.ControlSystemS", "ControlSystemS"),
+    )
+
+
+class IdleControlSystem(ControlSystem):
+    """The bare ``ControlSystemSS``: every step returns OK and commands nothing."""

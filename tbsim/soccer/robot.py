@@ -14,7 +14,7 @@ semantics inlined; results whose bits are already known are not recomputed.
 
 from __future__ import annotations
 
-from math import sqrt
+from math import copysign, sqrt
 from typing import TYPE_CHECKING
 
 from tbsim import jmath as jm
@@ -39,6 +39,13 @@ GOAL_X = 1.37
 #: East coordinates of the spots by ``id % 5``; West robots use them with x negated (§5.3).
 KICKOFF_SPOTS = ((1.2, 0.0), (0.5, 0.0), (0.15, 0.5), (0.15, 0.0), (0.15, -0.5))
 RECEIVE_SPOTS = ((1.2, 0.0), (0.5, 0.25), (0.15, 0.5), (0.50, -0.25), (0.15, -0.5))
+
+
+def _zero_move_changes_bits(x: float, mvx: float, y: float, mvy: float) -> bool:
+    """True if adding a zero move (signed zeros) would still change the position's bits (-0.0 + 0.0)."""
+    return (x == 0.0 and copysign(1.0, x) != copysign(1.0, x + mvx)) or (
+        y == 0.0 and copysign(1.0, y) != copysign(1.0, y + mvy)
+    )
 
 
 class SocSmallSim(SocSmallSensors, SimulatedObject):
@@ -186,7 +193,7 @@ class SocSmallSim(SocSmallSensors, SimulatedObject):
         ppx = x + mvx
         ppy = y + mvy
         # Obstacles: reject the whole move if it ends within RADIUS of any obstacle's surface.
-        if mvx != 0.0 or mvy != 0.0 or x == 0.0 or y == 0.0:
+        if mvx != 0.0 or mvy != 0.0 or _zero_move_changes_bits(x, mvx, y, mvy):
             ok = True
             for o in self._circles:
                 dx = o.x - ppx

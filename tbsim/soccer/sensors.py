@@ -135,7 +135,9 @@ class SocSmallSensors:
             self._mates = self._surface_vectors(self._mate_robots)
             if t != -1:
                 self._mates_last = t
-        return [Vec2(c.x, c.y) for c in self._mates]
+        # Java returns new Vec2(c.x, c.y) for each cached c: the same four fields bit for bit as
+        # a verbatim copy, since c was itself built from those components.
+        return [c.clone() for c in self._mates]
 
     def get_opponents(self, t: int) -> list[Vec2]:
         """Vectors to the nearest surface point of each opponent in range (the cached list itself)."""
