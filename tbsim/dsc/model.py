@@ -1,0 +1,248 @@
+"""The parsed scene: plain, typed, immutable values that the kernel builds a world from.
+
+Entities keep **file order**, because the kernel hands out object ids and seeds in that order
+(spec §2.8). Colours are ints ``0xRRGGBB`` (TeamBots keeps the low 24 bits, opaque). Integers are
+the Java casts of the numbers (seed, timestep, timeout, trials, vision classes, window size).
+Every value converts to plain JSON with ``to_json_dict()`` for ``tbsim check --json``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, ClassVar, Union
+
+from tbsim.errors import SourcePos, TbsimWarning
+
+
+def rgb(colour: int) -> tuple[int, int, int]:
+    """Split a colour ``0xRRGGBB`` into ``(r, g, b)``, each 0-255."""
+    return (colour >> 16) & 0xFF, (colour >> 8) & 0xFF, colour & 0xFF
+
+
+def colour_text(colour: int) -> str:
+    """A colour as TeamBots files write it: ``x009000``."""
+    return f"x{colour & 0xFFFFFF:06X}"
+
+
+def _pos_json(pos: SourcePos | None) -> dict[str, Any] | None:
+    if pos is None:
+        return None
+    return {"file": pos.file, "line": pos.line, "col": pos.col}
+
+
+def warning_json(warning: TbsimWarning) -> dict[str, Any]:
+    """A warning as JSON: its message and where it points."""
+    return {"message": warning.message, "pos": _pos_json(warning.pos)}
+
+
+@dataclass(frozen=True, slots=True)
+class Settings:
+    """The scalar directives of a scene, with TeamBots' defaults (spec §1, §2.7)."""
+
+    bounds: tuple[float, float, float, float] = (-5.0, 5.0, -5.0, 5.0)  # left right bottom top
+    seed: int = -1
+    timestep: int = 100  # ms; `timestep` and `maxtimestep` both set it
+    timeout: int = -1  # ms; <= 0 means never
+    trials: int = -1  # -1, 0 and 1 all mean one trial
+    time: float = 1.0  # parsed, never used
+    window_size: tuple[int, int] | None = None
+    background: int = 0xFFFFFF
+    graphics: bool = True
+    view_robot_trails: bool = False
+    view_robot_ids: bool = False
+    view_robot_state: bool = False
+    view_object_info: bool = False
+    view_icons: bool = False
+    vision_noise: tuple[float, float, int] = (0.0, 0.0, 31337)  # mean, stddev, seed
+    dictionary: tuple[tuple[str, str], ...] = ()
+    background_image: str | None = None
+    #: The UCM tournament fork's values: logtime, logfilename, westname, eastname.
+    metadata: tuple[tuple[str, str], ...] = ()
+
+    @property
+    def dictionary_map(self) -> dict[str, str]:
+        """The shared robot dictionary (``TBDictionary``) as a dict."""
+        return dict(self.dictionary)
+
+    @property
+    def metadata_map(self) -> dict[str, str]:
+        return dict(self.metadata)
+
+    def to_json_dict(self) -> dict[str, Any]:
+        return {
+            "bounds": list(self.bounds),
+            "seed": self.seed,
+            "timestep": self.timestep,
+            "timeout": self.timeout,
+            "trials": self.trials,
+            "time": self.time,
+            "window_size": list(self.window_size) if self.window_size else None,
+            "background": colour_text(self.background),
+            "graphics": self.graphics,
+            "view_robot_trails": self.view_robot_trails,
+            "view_robot_ids": self.view_robot_ids,
+            "view_robot_state": self.view_robot_state,
+            "view_object_info": self.view_object_info,
+            "view_icons": self.view_icons,
+            "vision_noise": list(self.vision_noise),
+            "dictionary": dict(self.dictionary),
+            "background_image": self.background_image,
+            "metadata": dict(self.metadata),
+        }
+
+
+@dataclass(frozen=True, slots=True)
+class ObjectEntity:
+    """An ``object`` statement: ``init(x, y, theta, r, fg, bg, visionclass, id, seed)``."""
+
+    kind: ClassVar[str] = "object"
+
+    class_name: str
+    x: float
+    y: float
+    theta: float
+    radius: float
+    fg: int
+    bg: int
+    vision_class: int
+    pos: SourcePos
+
+    def to_json_dict(self) -> dict[str, Any]:
+        return {
+            "kind": self.kind,
+            "class_name": self.class_name,
+            "x": self.x,
+            "y": self.y,
+            "theta": self.theta,
+            "radius": self.radius,
+            "fg": colour_text(self.fg),
+            "bg": colour_text(self.bg),
+            "vision_class": self.vision_class,
+            "pos": _pos_json(self.pos),
+        }
+
+
+@dataclass(frozen=True, slots=True)
+class LinearObjectEntity:
+    """A ``linearobject`` statement (a wall, road or other segment from (x1, y1) to (x2, y2))."""
+
+    kind: ClassVar[str] = "linearobject"
+
+    class_name: str
+    x1: float
+    y1: float
+    x2: float
+    y2: float
+    radius: float
+    fg: int
+    bg: int
+    vision_class: int
+    pos: SourcePos
+
+    def to_json_dict(self) -> dict[str, Any]:
+        return {
+            "kind": self.kind,
+            "class_name": self.class_name,
+            "x1": self.x1,
+            "y1": self.y1,
+            "x2": self.x2,
+            "y2": self.y2,
+            "radius": self.radius,
+            "fg": colour_text(self.fg),
+            "bg": colour_text(self.bg),
+            "vision_class": self.vision_class,
+            "pos": _pos_json(self.pos),
+        }
+
+
+@dataclass(frozen=True, slots=True)
+class RobotEntity:
+    """A ``robot`` statement: a robot body class and the control system that drives it."""
+
+    kind: ClassVar[str] = "robot"
+
+    robot_class: str
+    control_class: str
+    x: float
+    y: float
+    theta: float
+    fg: int
+    bg: int
+    vision_class: int
+    pos: SourcePos  # the `robot` keyword
+    control_pos: SourcePos  # the control-class token, where unknown classes are reported
+
+    def to_json_dict(self) -> dict[str, Any]:
+        return {
+            "kind": self.kind,
+            "robot_class": self.robot_class,
+            "control_class": self.control_class,
+            "x": self.x,
+            "y": self.y,
+            "theta": self.theta,
+            "fg": colour_text(self.fg),
+            "bg": colour_text(self.bg),
+            "vision_class": self.vision_class,
+            "pos": _pos_json(self.pos),
+            "control_pos": _pos_json(self.control_pos),
+        }
+
+
+Entity = Union[ObjectEntity, LinearObjectEntity, RobotEntity]
+
+
+@dataclass(frozen=True, slots=True)
+class Scene:
+    """A parsed .dsc file: its settings, its entities in file order, and what was odd about it."""
+
+    path: str
+    settings: Settings
+    entities: tuple[Entity, ...]
+    warnings: tuple[TbsimWarning, ...] = ()
+    #: Every `seed` statement as (number of entities before it, its value). TeamBots' seed
+    #: counter is an ordinary statement: entities before a `seed` count from -1 (spec §2.8).
+    seed_statements: tuple[tuple[int, int], ...] = field(default=())
+
+    @property
+    def objects(self) -> tuple[ObjectEntity | LinearObjectEntity, ...]:
+        """The entities that are not robots (``object`` and ``linearobject``), in file order."""
+        return tuple(e for e in self.entities if not isinstance(e, RobotEntity))
+
+    @property
+    def robots(self) -> tuple[RobotEntity, ...]:
+        return tuple(e for e in self.entities if isinstance(e, RobotEntity))
+
+    def entity_seeds(self) -> tuple[tuple[int, int | None], ...]:
+        """Per entity, the seed its ``init`` gets and (robots only) its control system's seed.
+
+        The counter starts at -1 (or at a `seed` value where that statement stands) and each
+        object takes one seed, each robot two: body, then control system (spec §2.8).
+        """
+        resets = dict(self.seed_statements)  # a later seed before the same entity wins
+        counter = -1
+        seeds: list[tuple[int, int | None]] = []
+        for index, entity in enumerate(self.entities):
+            counter = resets.get(index, counter)
+            if isinstance(entity, RobotEntity):
+                seeds.append((counter, counter + 1))
+                counter += 2
+            else:
+                seeds.append((counter, None))
+                counter += 1
+        return tuple(seeds)
+
+    def to_json_dict(self) -> dict[str, Any]:
+        entities = []
+        for index, (entity, (seed, control_seed)) in enumerate(
+            zip(self.entities, self.entity_seeds())
+        ):
+            item = {"id": index, **entity.to_json_dict(), "seed": seed}
+            if control_seed is not None:
+                item["control_seed"] = control_seed
+            entities.append(item)
+        return {
+            "path": self.path,
+            "settings": self.settings.to_json_dict(),
+            "entities": entities,
+            "warnings": [warning_json(w) for w in self.warnings],
+        }

@@ -1,0 +1,169 @@
+"""Reading a .dsc file: pass 1, the lark parse (pass 2), and turning every failure into a TbsimError.
+
+Nothing a user can put in a file gets out of here as anything but :class:`TbsimError`: lark's
+errors become "robot: argument 8 (visionclass) must be a number, got word 'robot'" with the
+position of the offending token, and any other failure is reported as an error too.
+"""
+
+from __future__ import annotations
+
+import os
+
+from lark import Token, Tree
+from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+
+from tbsim.errors import TbsimError
+
+from .builder import SceneBuilder, describe_token
+from .directives import ARGUMENTS, KIND_TEXT, argument, describe_argument
+from .grammar import DIRECTIVE_OF_TERMINAL, statement_parser
+from .model import Scene
+from .preprocessor import PreprocessError, Preprocessed, placeholder_message, preprocess, warnings_of
+from .source import SourceText
+
+_BOMS = ("\ufeff", "\xef\xbb\xbf")  # a decoded and a Latin-1-decoded UTF-8 byte-order mark
+
+
+def parse_text(
+    text: str,
+    filename: str = "<string>",
+    *,
+    strict: bool = False,
+    block_comments: bool = False,
+    skip_extra_args: bool = False,
+) -> Scene:
+    """Parse the text of a .dsc file into a :class:`Scene` (errors: :class:`TbsimError`)."""
+    try:
+        return _parse(text, filename, strict, block_comments, skip_extra_args)
+    except TbsimError:
+        raise
+    except RecursionError as exc:  # pragma: no cover - defensive: nothing here recurses
+        raise TbsimError(f"{filename}: cannot read this file ({exc})") from None
+    except Exception as exc:  # pragma: no cover - a bug; still never a traceback for the user
+        raise TbsimError(f"{filename}: internal error while reading this file: {exc!r}") from exc
+
+
+def _parse(text: str, filename: str, strict: bool, block_comments: bool, skip_extra_args: bool) -> Scene:
+    bom = next((b for b in _BOMS if text.startswith(b)), None)
+    if bom:
+        text = " " * len(bom) + text[len(bom):]
+    source = SourceText(filename, text)
+    try:
+        pre = preprocess(source, block_comments=block_comments)
+    except PreprocessError as exc:
+        raise source.error(exc.message, source.pos(exc.offset)) from None
+    if pre.placeholders:
+        first = pre.placeholders[0]
+        raise source.error(placeholder_message(pre.placeholders), source.pos(first.offset))
+    tree = _parse_statements(pre, source)
+    builder = SceneBuilder(source, pre, skip_extra_args=skip_extra_args)
+    if bom:
+        builder.warn(
+            "UTF-8 byte-order mark ignored (TeamBots reads it as part of the first word)",
+            pos=source.pos_at(1, 1),
+        )
+    builder.warnings.extend(warnings_of(pre, source))
+    scene = builder.build(tree, filename)
+    if strict and scene.warnings:
+        first = scene.warnings[0]
+        more = len(scene.warnings) - 1
+        extra = f" (and {more} more warning{'s' if more > 1 else ''})" if more else ""
+        raise TbsimError(
+            f"{first.message}{extra} [--strict turns warnings into errors]",
+            first.pos,
+            first.source_line,
+        )
+    return scene
+
+
+def _parse_statements(pre: Preprocessed, source: SourceText) -> Tree:
+    try:
+        return statement_parser().parse(pre.text, start="start")
+    except UnexpectedToken as exc:
+        raise _token_error(exc, pre, source) from None
+    except UnexpectedCharacters as exc:
+        raise _character_error(exc, pre, source) from None
+    except (UnexpectedInput, LarkError) as exc:  # pragma: no cover - other lark failures
+        raise TbsimError(f"{source.filename}: cannot parse this file: {exc}") from None
+
+
+def _pos(pre: Preprocessed, source: SourceText, token: Token):
+    if not pre.offsets:
+        return source.pos_at(token.line or 1, token.column or 1)
+    return source.pos(pre.offsets.source_offset(token.start_pos or 0))
+
+
+def _token_error(exc: UnexpectedToken, pre: Preprocessed, source: SourceText) -> TbsimError:
+    token = exc.token
+    stack = getattr(exc.state, "value_stack", None) or []
+    keyword = None
+    consumed = 0
+    for item in reversed(stack):
+        if isinstance(item, Token) and item.type in DIRECTIVE_OF_TERMINAL:
+            keyword = item
+            break
+        consumed += 1
+    at_end = token.type == "$END"
+    if keyword is not None and consumed >= len(ARGUMENTS[DIRECTIVE_OF_TERMINAL[keyword.type]]):
+        keyword = None  # the statement is complete; the token is at top level
+    if keyword is None:  # punctuation that a macro value or quoted text put at top level
+        where = _pos(pre, source, token) if not at_end else None
+        return source.error(
+            f"unexpected {describe_token(token)} where a directive must start; it comes from a"
+            " macro value or quoted text that the preprocessor pasted here (TeamBots 2.0e: bad format)",
+            where,
+        )
+    directive = DIRECTIVE_OF_TERMINAL[keyword.type]
+    which = describe_argument(directive, consumed)
+    if at_end:
+        return source.error(
+            f"{directive}: {which} is missing: the file ends (TeamBots 2.0e: bad format)",
+            _pos(pre, source, keyword),
+        )
+    _, kind = argument(directive, consumed)
+    message = f"{directive}: {which} must be {KIND_TEXT.get(kind, 'something else')}, got {describe_token(token)}"
+    if token.type in DIRECTIVE_OF_TERMINAL:
+        message += f"; is an argument missing? {token.value!r} starts the next statement"
+    if token.type == "STRING" and kind == "num":
+        message += " (TeamBots 2.0e: bad format)"
+    return source.error(message, _pos(pre, source, token))
+
+
+def _character_error(exc: UnexpectedCharacters, pre: Preprocessed, source: SourceText) -> TbsimError:
+    offset = exc.pos_in_stream
+    where = source.pos(pre.offsets.source_offset(offset)) if pre.offsets else source.pos(offset)
+    char = pre.text[offset] if 0 <= offset < len(pre.text) else ""
+    return source.error(
+        f"unexpected character {char!r} in the text a macro or quoted value put here"
+        " (TeamBots 2.0e: bad format)",
+        where,
+    )
+
+
+def load(
+    path: str | os.PathLike[str],
+    *,
+    strict: bool = False,
+    block_comments: bool = False,
+    skip_extra_args: bool = False,
+) -> Scene:
+    """Read and parse a .dsc file. Any byte sequence decodes (Latin-1); binary files are refused."""
+    name = os.fspath(path)
+    if not os.path.exists(name):
+        raise TbsimError(f"file not found: {name}")
+    if os.path.isdir(name):
+        raise TbsimError(f"{name} is a directory, not a .dsc file")
+    try:
+        with open(name, "rb") as handle:
+            data = handle.read()
+    except OSError as exc:
+        raise TbsimError(f"error trying to load {name}: {exc.strerror or exc}") from None
+    if b"\x00" in data:
+        raise TbsimError(f"{name} is a binary file (it contains NUL bytes), not a .dsc description")
+    return parse_text(
+        data.decode("latin-1"),
+        name,
+        strict=strict,
+        block_comments=block_comments,
+        skip_extra_args=skip_extra_args,
+    )
