@@ -16,7 +16,6 @@ from tbsim.jmath.fdlibm import log as _strict_log
 MULTIPLIER = 0x5DEECE66D
 INCREMENT = 0xB
 MASK = (1 << 48) - 1
-_DOUBLE_UNIT = 1.0 / (1 << 53)  # 2^-53
 _FLOAT_UNIT = 1.0 / (1 << 24)  # 2^-24
 
 
@@ -76,11 +75,12 @@ class JavaRandom:
 
     def next_double(self) -> float:
         """``nextDouble()``: ``(next(26)·2^27 + next(27))·2^-53``, in [0, 1)."""
-        s = (self._seed * MULTIPLIER + INCREMENT) & MASK
-        hi = s >> 22
-        s = (s * MULTIPLIER + INCREMENT) & MASK
-        self._seed = s
-        return ((hi << 27) + (s >> 21)) * _DOUBLE_UNIT
+        s1 = (self._seed * 0x5DEECE66D + 0xB) & 0xFFFFFFFFFFFF
+        s2 = (s1 * 0x5DEECE66D + 0xB) & 0xFFFFFFFFFFFF
+        self._seed = s2
+        # next(26)·2^-26 + next(27)·2^-53: both terms and their sum are exact, so this equals
+        # Java's (next(26)·2^27 + next(27))·2^-53.
+        return (s1 >> 22) * 1.4901161193847656e-08 + (s2 >> 21) * 1.1102230246251565e-16
 
     def next_gaussian(self) -> float:
         """``nextGaussian()``: the polar method, returning the stored second value every other call."""

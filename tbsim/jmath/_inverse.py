@@ -61,10 +61,10 @@ _PI_O_4 = from_words(0x3FE921FB, 0x54442D18)
 _PI_O_2 = from_words(0x3FF921FB, 0x54442D18)
 _PI = from_words(0x400921FB, 0x54442D18)
 _PI_LO = from_words(0x3CA1A626, 0x33145C07)  # 1.2246467991473531772e-16
-#: 2^60: for |y| <= 2^60·|x| fdlibm's k = (iy - ix) >> 20 is at most 60, and for
-#: |x| <= 2^60·|y| it is at least -60 (proved on the high words; holds for subnormals too).
+#: 2^60: fdlibm's k = (iy - ix) >> 20 (high words of |y|, |x|) exceeds 60 only if |y| > 2^60·|x|
+#: and is below -60 only if |x| > 2^60·|y| (shown on the high words; subnormals included; an
+#: overflowing product stands for the exact one, which is larger than any double).
 _TWO60 = 1152921504606846976.0
-_TWO963 = 2.0**963
 
 # e_acos.c constants.
 _PIO2_HI = from_words(0x3FF921FB, 0x54442D18)
@@ -123,9 +123,10 @@ def atan2(y: float, x: float) -> float:
     """Java ``StrictMath.atan2(y, x)`` (fdlibm ``e_atan2.c``)."""
     ax = x if x >= 0.0 else -x
     ay = y if y >= 0.0 else -y
-    # Fast path: x, y finite and non-zero, x != 1 and 2^-60 <= |y/x| <= 2^60 (ax < 2^963 keeps
-    # ax·2^60 finite, so the two ratio tests also exclude ay = 0, ∞ and NaN).
-    if 0.0 < ax < _TWO963 and ay <= ax * _TWO60 and ax <= ay * _TWO60 and x != 1.0:
+    # Fast path: 2^-60 < |y/x| < 2^60, tested exactly by the two products. They fail for any NaN,
+    # zero or infinite argument, and they imply fdlibm's -60 <= k <= 60. x = 1 needs no special
+    # case here: fdlibm's atan(y) then gives the same bits as the code below.
+    if ay < ax * _TWO60 and ax < ay * _TWO60:
         # atan(|y/x|), inlined; |y/x| is within [2^-60, 2^60] here.
         t = ay / ax
         if t < _ATAN_SMALL:

@@ -133,3 +133,19 @@ def test_large_reduction_is_accurate(x: float) -> None:
     assert (n - k) % 8 == 0
     err = abs(Fraction(y0) + Fraction(y1) - r)
     assert err <= abs(r) * Fraction(1, 1 << 64)  # prec 2 promises 64 bits (about 77-100 seen)
+
+
+def test_hex_constants_agree_with_their_decimal_comments() -> None:
+    """Each coefficient is written twice (high/low words and fdlibm's decimal); they must agree."""
+    import re
+    from pathlib import Path
+
+    import tbsim.jmath as pkg
+
+    pattern = re.compile(r"from_words\((0x[0-9A-Fa-f]+), (0x[0-9A-Fa-f]+)\),?\s+#[^-\d]*(-?\d\.\d+e[+-]\d+)")
+    checked = 0
+    for path in Path(pkg.__file__).parent.glob("_*.py"):
+        for hi, lo, dec in pattern.findall(path.read_text(encoding="utf-8")):
+            assert from_words(int(hi, 16), int(lo, 16)) == float(dec), (path.name, hi, lo, dec)
+            checked += 1
+    assert checked >= 50

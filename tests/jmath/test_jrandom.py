@@ -113,3 +113,11 @@ def test_many_gaussians_match_java_checksum() -> None:
 
 def test_unseeded_generators_differ() -> None:
     assert JavaRandom().next_long() != JavaRandom().next_long()
+
+
+def test_next_double_fast_form_equals_two_next_calls() -> None:
+    for seed in (0, 1, -7, 8, 2**47 + 3, -(2**63)):
+        fast, slow = JavaRandom(seed), JavaRandom(seed)
+        for _ in range(200):
+            want = ((slow.next(26) << 27) + slow.next(27)) * 2.0**-53
+            assert fast.next_double() == want
