@@ -77,7 +77,9 @@ class Kernel:
             self._seed_resets = {}
         self.world: World | None = None
         self.trial = -1
+        #: kernel time (ms) of the last step run (of the next one before the first)
         self.sim_time = 0
+        self._t_next = 0
         self.steps = 0
         self.result = RunResult(scene.path, self.seed, math)
 
@@ -95,7 +97,9 @@ class Kernel:
             self.scene, self.registry, self._next_seed, self.options, resets
         )
         self.world = world
-        self.sim_time = 0 if self.trial == 0 else self.timestep
+        # kernel time of the next step: 0 in the first trial, Δ in later ones (spec §3.5)
+        self._t_next = 0 if self.trial == 0 else self.timestep
+        self.sim_time = self._t_next
         self.steps = 0
         if self.trial == 0:
             self._hook("tbsim_scene_loaded", scene=self.scene, kernel=self)
@@ -151,7 +155,7 @@ class Kernel:
         movers = world.movers
         dt = self.timestep
         timeout = self.timeout
-        t = self.sim_time
+        t = self._t_next
         steps = self.steps
         limit = -1 if max_steps is None else steps + max_steps
         step_hook = None
@@ -186,11 +190,16 @@ class Kernel:
         except Exception as exc:
             self.steps = steps
             self.sim_time = t
+            self._t_next = t + dt
             if c is not None:
                 raise self._controller_error(c, exc, "step") from exc
             raise
         self.steps = steps
-        self.sim_time = t
+        if ended:
+            self.sim_time = t
+        else:
+            self.sim_time = t - dt if steps else t
+        self._t_next = t
         return ended
 
     def step(self) -> bool:
