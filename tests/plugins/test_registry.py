@@ -109,25 +109,42 @@ def test_example_plugin_registered_explicitly_plays_a_game():
     assert result.trials[0].steps == 601
 
 
-def _installed(dist: str) -> bool:
-    from importlib.metadata import PackageNotFoundError, version
+@pytest.fixture(scope="module")
+def example_installed(tmp_path_factory):
+    """Install the example team package (with its entry point) into a private directory."""
+    target = tmp_path_factory.mktemp("site")
+    proc = subprocess.run(
+        [sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
+         "--target", str(target), str(EXAMPLE)],
+        capture_output=True, text=True,
+    )
+    if proc.returncode != 0:
+        pytest.skip(f"cannot pip-install the example package here: {proc.stderr[-300:]}")
+    return target
 
-    try:
-        version(dist)
-    except PackageNotFoundError:
-        return False
-    return True
+
+def _run_with(site, *args, env_extra=None):
+    import os
+
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(site), str(ROOT)]))
+    env.pop("TBSIM_DISABLE_PLUGIN_AUTOLOAD", None)
+    env.update(env_extra or {})
+    return subprocess.run([sys.executable, "-m", "tbsim", *args], capture_output=True, text=True,
+                          cwd=ROOT, env=env)
 
 
-@pytest.mark.skipif(not _installed("tbsim-example-team"), reason="example package not installed")
-def test_installed_example_package_is_autoloaded_from_its_entry_point(monkeypatch):
-    monkeypatch.delenv("TBSIM_DISABLE_PLUGIN_AUTOLOAD", raising=False)
-    reg = build_registry(make_plugin_manager())
-    origin = {r.name: r.origin for r in reg.entries()}["tbsim_example_team.Striker"]
-    assert "tbsim-example-team" in origin and "entry point" in origin
-    monkeypatch.setenv("TBSIM_DISABLE_PLUGIN_AUTOLOAD", "1")
-    reg = build_registry(make_plugin_manager())
-    assert "tbsim_example_team.Striker" not in reg.names("control")
+def test_installed_package_is_autoloaded_from_its_entry_point_and_plays(example_installed, tmp_path):
+    proc = _run_with(example_installed, "plugins")
+    line = next(l for l in proc.stdout.splitlines() if "tbsim_example_team.Striker" in l)
+    assert "tbsim-example-team" in line and "entry point" in line
+    off = _run_with(example_installed, "plugins", env_extra={"TBSIM_DISABLE_PLUGIN_AUTOLOAD": "1"})
+    assert "tbsim_example_team" not in off.stdout
+    text = STOCK.read_text(encoding="latin-1").replace("AIKHomoG", "tbsim_example_team.Striker")
+    text = text.replace("SchemaDemo", "tbsim_example_team.Goalie")
+    (tmp_path / "ex.dsc").write_text(text, encoding="latin-1")
+    game = _run_with(example_installed, "run", str(tmp_path / "ex.dsc"), "--timeout", "60000", "--json")
+    assert game.returncode == 0, game.stderr
+    assert '"steps": 1201' in game.stdout
 
 
 def test_observer_hooks_fire_in_order():
