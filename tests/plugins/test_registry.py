@@ -176,3 +176,19 @@ def test_plugins_command_lists_names_kinds_and_origins():
     proc = subprocess.run([sys.executable, "-m", "tbsim", "plugins"], capture_output=True, text=True, cwd=ROOT)
     assert proc.returncode == 0
     assert any(line.split()[:2] == ["control", "SchemaDemo"] for line in proc.stdout.splitlines())
+
+
+def test_check_controller_accepts_a_good_team_and_rejects_a_broken_one():
+    from tbsim.controllers.gotoball import GoToBall
+    from tbsim.kernel.control import ControlSystem
+    from tbsim.testing import check_controller
+
+    report = check_controller(GoToBall, timeout=2000)
+    assert set(report) == {"west", "east", "self"} and report["west"]["steps"] == 41
+
+    class BadStatus(ControlSystem):
+        def step(self):
+            return "fine"
+
+    with pytest.raises(AssertionError, match="not OK, ERROR or DONE"):
+        check_controller(BadStatus, timeout=200)

@@ -1,0 +1,62 @@
+"""Checks for plugin authors: ``check_controller(factory)``, like Gymnasium's ``check_env``.
+
+It plays short games with the control system on each side of the stock field against idle robots
+and against itself, and raises ``AssertionError`` with a clear message if the control system
+breaks the contract: ``step()`` must return OK, ERROR or DONE, it must not raise, and two games
+with the same seed must be identical.
+"""
+
+from __future__ import annotations
+
+from tbsim.kernel.control import DONE, ERROR, OK, ControlSystem
+
+_SCENE = """seed 3
+timeout {timeout}
+timestep 50
+object EDU.gatech.cc.is.simulation.SocFieldSmallSim 0 0 0 0 x009000 x000000 0
+object EDU.gatech.cc.is.simulation.ObstacleInvisibleSim 2.047 1.4396 0 1.0 x000000 x000000 0
+object EDU.gatech.cc.is.simulation.ObstacleInvisibleSim -2.047 1.4396 0 1.0 x000000 x000000 0
+object EDU.gatech.cc.is.simulation.ObstacleInvisibleSim 2.047 -1.4396 0 1.0 x000000 x000000 0
+object EDU.gatech.cc.is.simulation.ObstacleInvisibleSim -2.047 -1.4396 0 1.0 x000000 x000000 0
+object EDU.gatech.cc.is.simulation.GolfBallNoiseSim 0 0 0 0.02 xF0B000 x000000 3
+"""
+
+
+def _scene(west: str, east: str, timeout: int) -> str:
+    lines = [_SCENE.format(timeout=timeout)]
+    for x in (-1.2, -0.5, -0.15, -0.15, -0.15):
+        lines.append(f"robot EDU.gatech.cc.is.abstractrobot.SocSmallSim {west} {x} 0 0 xEAEA00 xFFFFFF 1\n")
+    for x in (1.2, 0.5, 0.15, 0.15, 0.15):
+        lines.append(f"robot EDU.gatech.cc.is.abstractrobot.SocSmallSim {east} {x} 0 0 xFF0000 x0000FF 2\n")
+    return "".join(lines)
+
+
+def check_controller(factory: type[ControlSystem], *, timeout: int = 20000, math: str = "fast") -> dict:
+    """Play the control-system class ``factory`` on both sides; return the results, or raise AssertionError."""
+    from tbsim import dsc
+    from tbsim.kernel import Kernel
+    from tbsim.plugins import build_registry, make_plugin_manager
+
+    sample = factory()
+    assert isinstance(sample, ControlSystem), (
+        f"{factory!r}() returned {type(sample).__name__}, not a tbsim ControlSystem"
+    )
+
+    class _Checked(factory):  # type: ignore[misc, valid-type]
+        def step(self):  # type: ignore[no-untyped-def]
+            status = super().step()
+            assert status in (OK, ERROR, DONE), f"step() returned {status!r}, not OK, ERROR or DONE"
+            return status
+
+    registry = build_registry(make_plugin_manager(autoload=False))
+    registry.register("control", "__checked__", _Checked)
+    out = {}
+    for label, west, east in (("west", "__checked__", "ControlSystemSS"),
+                              ("east", "ControlSystemSS", "__checked__"),
+                              ("self", "__checked__", "__checked__")):
+        scene = dsc.parse_text(_scene(west, east, timeout), f"<check_controller {label}>")
+        a = Kernel(scene, registry=registry, math=math).run().to_json_dict()
+        b = Kernel(scene, registry=registry, math=math).run().to_json_dict()
+        assert a == b, f"two games with the same seed differ ({label}): {a} != {b}"
+        out[label] = a["trials"][0]
+    return out
