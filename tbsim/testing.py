@@ -34,7 +34,7 @@ def _scene(west: str, east: str, timeout: int) -> str:
 def check_controller(factory: type[ControlSystem], *, timeout: int = 20000, math: str = "fast") -> dict:
     """Play the control-system class ``factory`` on both sides; return the results, or raise AssertionError."""
     from tbsim import dsc
-    from tbsim.kernel import Kernel
+    from tbsim.kernel import ControllerError, Kernel
     from tbsim.plugins import build_registry, make_plugin_manager
 
     sample = factory()
@@ -55,8 +55,11 @@ def check_controller(factory: type[ControlSystem], *, timeout: int = 20000, math
                               ("east", "ControlSystemSS", "__checked__"),
                               ("self", "__checked__", "__checked__")):
         scene = dsc.parse_text(_scene(west, east, timeout), f"<check_controller {label}>")
-        a = Kernel(scene, registry=registry, math=math).run().to_json_dict()
-        b = Kernel(scene, registry=registry, math=math).run().to_json_dict()
+        try:
+            a = Kernel(scene, registry=registry, math=math).run().to_json_dict()
+            b = Kernel(scene, registry=registry, math=math).run().to_json_dict()
+        except ControllerError as exc:
+            raise AssertionError(f"playing {label}: {exc.format()}") from exc
         assert a == b, f"two games with the same seed differ ({label}): {a} != {b}"
         out[label] = a["trials"][0]
     return out
