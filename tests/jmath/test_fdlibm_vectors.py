@@ -1,13 +1,12 @@
 """Every row of spec/fdlibm-vectors.txt (Java StrictMath outputs as IEEE-754 bits) matches bit for bit.
 
-The vectors are a verbatim gzip copy of the spec file, kept under tests so CI needs nothing outside
-the checkout. NaN rows carry the x86-64 default NaN (sign bit set) where fdlibm computes 0/0 or
+The vectors are read from the shared spec folder beside the checkout (``../shared/spec``), which
+CI lays out too; the tests skip when it is absent. NaN rows carry the x86-64 default NaN (sign bit set) where fdlibm computes 0/0 or
 ∞-∞; on a machine whose hardware default NaN differs, NaN results are compared as NaN only.
 """
 
 from __future__ import annotations
 
-import gzip
 import math
 import struct
 from pathlib import Path
@@ -16,7 +15,10 @@ import pytest
 
 from tbsim.jmath import fdlibm
 
-VECTORS = Path(__file__).parent / "data" / "fdlibm-vectors.txt.gz"
+VECTORS = Path(__file__).resolve().parents[2].parent / "shared" / "spec" / "fdlibm-vectors.txt"
+if not VECTORS.is_file():
+    pytest.skip(f"{VECTORS} not found (the shared spec folder is not beside the checkout)",
+                allow_module_level=True)
 _U64 = struct.Struct(">Q")
 _F64 = struct.Struct(">d")
 _HW_DEFAULT_NAN_BITS = _U64.unpack(_F64.pack(float("inf") - float("inf")))[0]
@@ -33,7 +35,7 @@ def _bits(x: float) -> int:
 
 def _load() -> list[list[int]]:
     rows = []
-    with gzip.open(VECTORS, "rt", encoding="ascii") as fh:
+    with open(VECTORS, encoding="ascii") as fh:
         for line in fh:
             if line.startswith("#") or not line.strip():
                 continue
