@@ -107,13 +107,12 @@ def _edge_heading(d: float, t: float, p: Vec2, outside: bool) -> float:
     """Heading of Vec2(d cos t, d sin t), plus ``p`` when the player is outside the clearance."""
     x = d * jm.cos(t)
     y = d * jm.sin(t)
-    h = jm.atan2(y, x)
     if outside:
-        x = x + p.x
-        y = y + p.y
-        if sqrt(x * x + y * y) > 0:
-            h = jm.atan2(y, x)
-    return h
+        sx = x + p.x
+        sy = y + p.y
+        if sqrt(sx * sx + sy * sy) > 0:
+            return jm.atan2(sy, sx)
+    return jm.atan2(y, x)
 
 
 def new_obstacle(g: Vec2, p: Vec2) -> Obstacle:
@@ -140,24 +139,25 @@ def free_direction(
 ) -> tuple[float, list[Obstacle]]:
     """A heading toward ``goal`` past the players in the way, and the obstacle list it used.
 
-    ``opponents`` and ``mates`` are centre vectors, opponents first (the original's order). A
-    player is in the way when nearer than NEAR, or nearer than ``rng`` and than the goal and
-    closer to the goal than I am.
+    ``opponents`` are the sensor's surface vectors (left untouched: the robot shares that list),
+    ``mates`` centre vectors; opponents come first (the original's order). A player is in the way
+    when its centre is nearer than NEAR, or nearer than ``rng`` and than the goal and closer to the
+    goal than I am. A surface vector becomes a centre vector as in the original: clone, then
+    setr(r + 0.06); that is done only for the players the distance tests need it for.
     """
     obstacles: list[Obstacle] = []
     gx = goal.x
     gy = goal.y
     gr = goal.r
-    for players in (opponents, mates):
-        for p in players:
-            pr = p.r
-            if pr < NEAR:
-                list_add(obstacles, new_obstacle(goal, p))
-            elif pr < rng and pr < gr + RADIUS:
-                dx = gx - p.x
-                dy = gy - p.y
-                if sqrt(dx * dx + dy * dy) < gr:
-                    list_add(obstacles, new_obstacle(goal, p))
+    near_r = gr + RADIUS
+    for q in opponents:
+        pr = q.r + RADIUS
+        if pr < NEAR or (pr < rng and pr < near_r):
+            p = q.clone()
+            p.setr(pr)
+            _consider(obstacles, goal, gx, gy, gr, rng, near_r, p)
+    for p in mates:
+        _consider(obstacles, goal, gx, gy, gr, rng, near_r, p)
     heading = goal.t
     if obstacles:
         first = obstacles[0]
@@ -169,6 +169,27 @@ def free_direction(
             else:
                 heading = first.right
     return heading, obstacles
+
+
+def _consider(
+    obstacles: list[Obstacle],
+    goal: Vec2,
+    gx: float,
+    gy: float,
+    gr: float,
+    rng: float,
+    near_r: float,
+    p: Vec2,
+) -> None:
+    """Add the obstacle of centre vector ``p`` if it is in the way."""
+    pr = p.r
+    if pr < NEAR:
+        list_add(obstacles, new_obstacle(goal, p))
+    elif pr < rng and pr < near_r:
+        dx = gx - p.x
+        dy = gy - p.y
+        if sqrt(dx * dx + dy * dy) < gr:
+            list_add(obstacles, new_obstacle(goal, p))
 
 
 def obstacle_list_text(obstacles: list[Obstacle]) -> str:

@@ -97,16 +97,22 @@ class AIKHomoG(ControlSystem):
                 return False
         return True
 
-    def _force(self, ts: int, ball: Vec2, mates: list[Vec2]) -> Vec2:
-        """The potential field at my position (a zero vector when I hold a role spot)."""
+    def _force(self, ts: int, ball: Vec2, mates: list[Vec2]) -> tuple[float, float]:
+        """The potential field (x, y) at my position; (0, 0) when I hold a role spot.
+
+        The original builds every term as a Vec2 (clone/sub/setr/add); here the same float
+        operations are written out and only the atan2 results that a later operation reads are
+        computed.
+        """
         sin = jm.sin
         cos = jm.cos
+        atan2 = jm.atan2
         pos = self.robot.get_position(ts)
         px = pos.x
         py = pos.y
         fx = 0.0
         fy = 0.0
-        for m in mates:  # repulsion: clone, rotate by π, setr(1 / r²)
+        for m in mates:  # repulsion: clone, rotate by π, setr(1 / r²), add
             t = m.t + PI
             while t > PI2:
                 t -= PI2
@@ -125,36 +131,40 @@ class AIKHomoG(ControlSystem):
         fy = fy + 0.0
 
         goalie_x = self.goalie_x
-        gp = Vec2(goalie_x, 0.0)
-        gp.sub(pos)
-        gpb = ball.clone()
-        gpb.sub(gp)
-        if self._behind(gpb.x, 0.0):
-            k = -1.0 if gpb.y < 0.0 else 1.0
+        # gp := Vec2(goalie_x, 0) − pos; gpb := clone(ball) − gp
+        bx = ball.x - (goalie_x - px)
+        by = ball.y - (0.0 - py)
+        if self._behind(bx, 0.0):
+            k = -1.0 if by < 0.0 else 1.0
         else:
-            k = sin(gpb.t)
-        gp = Vec2(goalie_x, (k * 0.5) / 2)
-        gp.sub(pos)
-        if gp.r < MARGIN:
-            return Vec2(0.0, 0.0)
-        if not _held(mates, gp):
-            gp.setr(GOALIE_G / (gp.r * gp.r))
-            fx = fx + gp.x
-            fy = fy + gp.y
+            k = sin(atan2(by, bx) if sqrt(bx * bx + by * by) > 0 else ball.t)
+        # the goalie spot, |y| ≤ 0.25: gp := Vec2(goalie_x, (k × 0.5) / 2) − pos
+        gx = goalie_x - px
+        gy = (k * 0.5) / 2 - py
+        gr = sqrt(gx * gx + gy * gy)
+        if gr < MARGIN:
+            return 0.0, 0.0
+        if not _held(mates, gx, gy):
+            t = atan2(gy, gx)
+            k = GOALIE_G / (gr * gr)
+            fx = fx + k * cos(t)
+            fy = fy + k * sin(t)
 
         for spot in (self.offpos1, self.offpos2):
-            rp = spot.clone()
-            rp.sub(pos)
-            if rp.r < MARGIN:
-                return Vec2(0.0, 0.0)
-            if _held(mates, rp):
+            rx = spot.x - px
+            ry = spot.y - py
+            rr = sqrt(rx * rx + ry * ry)
+            if rr < MARGIN:
+                return 0.0, 0.0
+            if _held(mates, rx, ry):
                 fx = fx + 0.0
                 fy = fy + 0.0
             else:
-                rp.setr(GOALIE_G / (rp.r * rp.r))
-                fx = fx + rp.x
-                fy = fy + rp.y
-        return Vec2(fx, fy)
+                t = atan2(ry, rx)
+                k = GOALIE_G / (rr * rr)
+                fx = fx + k * cos(t)
+                fy = fy + k * sin(t)
+        return fx, fy
 
     # -- step ----------------------------------------------------------------------------------
     def step(self) -> int:
@@ -164,17 +174,16 @@ class AIKHomoG(ControlSystem):
         mates = robot.get_teammates(ts)
         for m in mates:  # fresh copies: make them centre vectors in place
             m.setr(m.r + RADIUS)
-        opponents: list[Vec2] | None = None
 
         if not self._is_handler(ball, mates):
-            f = self._force(ts, ball, mates)
-            if f.r < FORCE_LIMIT:
+            fx, fy = self._force(ts, ball, mates)
+            if sqrt(fx * fx + fy * fy) < FORCE_LIMIT:
                 robot.set_steer_heading(ts, ball.t)
                 robot.set_speed(ts, 0.0)
                 robot.set_display_string("tracking ball")
             else:
-                opponents = _centres(robot.get_opponents(ts))
-                heading, _ = free_direction(f, 0.3, opponents, mates)
+                f = Vec2(fx, fy)
+                heading, _ = free_direction(f, 0.3, robot.get_opponents(ts), mates)
                 robot.set_steer_heading(ts, heading)
                 robot.set_speed(ts, 0.5)
                 robot.set_display_string(
@@ -182,7 +191,7 @@ class AIKHomoG(ControlSystem):
                 )
             return OK
 
-        opponents = _centres(robot.get_opponents(ts))
+        opponents = robot.get_opponents(ts)
         oppgoal = robot.get_opponents_goal(ts)
         fgd = oppgoal.clone()
         heading, obstacles = free_direction(oppgoal, oppgoal.r, opponents, mates)
@@ -206,20 +215,8 @@ class AIKHomoG(ControlSystem):
         return OK
 
 
-def _centres(vectors: list[Vec2]) -> list[Vec2]:
-    """Centre vectors of sensed players: clone, then setr(r + 0.06) (the sensor's own untouched)."""
-    out = []
-    for q in vectors:
-        p = q.clone()
-        p.setr(p.r + RADIUS)
-        out.append(p)
-    return out
-
-
-def _held(mates: list[Vec2], spot: Vec2) -> bool:
-    """A teammate's centre lies within 2 cm of ``spot`` (both egocentric)."""
-    sx = spot.x
-    sy = spot.y
+def _held(mates: list[Vec2], sx: float, sy: float) -> bool:
+    """A teammate's centre lies within 2 cm of the egocentric spot (sx, sy)."""
     for m in mates:
         dx = m.x - sx
         dy = m.y - sy

@@ -17,6 +17,8 @@ in the original's order. At step 0 the teammate list is empty, so nobody avoids.
 
 from __future__ import annotations
 
+from math import sqrt
+
 from tbsim import jmath as jm
 from tbsim.geometry.units import PI, PI2
 from tbsim.geometry.vec2 import Vec2
@@ -30,13 +32,23 @@ WING_OFFSET = 0.7
 AVOID_DISTANCE = 0.3
 
 
-def _spot_behind_ball(ball: Vec2, theirgoal: Vec2, distance: float) -> Vec2:
-    """The point ``distance`` behind the ball on the line from their goal (egocentric)."""
-    spot = Vec2(ball.x, ball.y)
-    spot.sub(theirgoal)
-    spot.setr(distance)
-    spot.add(ball)
-    return spot
+def _spot_behind_ball(ball: Vec2, theirgoal: Vec2, distance: float) -> tuple[float, float, float]:
+    """The point ``distance`` behind the ball on the line from their goal: (x, y, heading).
+
+    The original's ``spot = Vec2(ball); spot.sub(theirgoal); spot.setr(distance); spot.add(ball)``
+    with Vec2's rules written out (a zero vector keeps its heading), minus the unused atan2.
+    """
+    atan2 = jm.atan2
+    bx = ball.x
+    by = ball.y
+    x = bx - theirgoal.x
+    y = by - theirgoal.y
+    t = atan2(y, x) if sqrt(x * x + y * y) > 0 else atan2(by, bx)
+    y = distance * jm.sin(t) + by
+    x = distance * jm.cos(t) + bx
+    if sqrt(x * x + y * y) > 0:
+        t = atan2(y, x)
+    return x, y, t
 
 
 class BasicTeam(ControlSystem):
@@ -62,7 +74,7 @@ class BasicTeam(ControlSystem):
         n = robot.get_player_number(ts)
         br = ball.r
         if n == 3:
-            heading = _spot_behind_ball(ball, theirgoal, 0.06).t if br > 0.3 else ball.t
+            heading = _spot_behind_ball(ball, theirgoal, 0.06)[2] if br > 0.3 else ball.t
         elif n in (0, 1, 2, 4):
             if closest_r < AVOID_DISTANCE:
                 # away := Vec2(closest.x, closest.y); away.sett(away.t + π)
@@ -76,15 +88,13 @@ class BasicTeam(ControlSystem):
                     # goaliepos := Vec2(ourgoal + ball); setr(r × 0.5) keeps its heading
                     heading = jm.atan2(ourgoal.y + ball.y, ourgoal.x + ball.x)
                 else:
-                    back = _spot_behind_ball(ball, theirgoal, BACK_DISTANCE)
-                    if n == 1:
-                        heading = back.t
-                    elif n == 2:
-                        heading = jm.atan2(back.y + WING_OFFSET, back.x)
-                    else:
-                        heading = jm.atan2(back.y - WING_OFFSET, back.x)
+                    back_x, back_y, heading = _spot_behind_ball(ball, theirgoal, BACK_DISTANCE)
+                    if n == 2:
+                        heading = jm.atan2(back_y + WING_OFFSET, back_x)
+                    elif n == 4:
+                        heading = jm.atan2(back_y - WING_OFFSET, back_x)
             elif br > (0.1 if n == 0 else 0.3):
-                heading = _spot_behind_ball(ball, theirgoal, 0.06).t
+                heading = _spot_behind_ball(ball, theirgoal, 0.06)[2]
             else:
                 heading = ball.t
         else:

@@ -28,7 +28,7 @@ from tbsim.geometry.units import PI, PI2
 from tbsim.geometry.vec2 import Vec2
 from tbsim.kernel.control import OK, ControlSystem
 
-from tbsim.controllers.jsemantics import ieee_div, java_max, java_min
+from tbsim.controllers.jsemantics import NAN, ieee_div, java_max, java_min
 
 GOAL_WIDTH = 0.4
 BALL_RADIUS = 0.02
@@ -89,7 +89,8 @@ class Kechze(ControlSystem):
 
     def configure(self) -> None:
         self.last_time = 0
-        self.last_ball = Vec2(0.0, 0.0)
+        self.last_ball_x = 0.0  # last_ball := Vec2(0, 0); only its x and y are ever read
+        self.last_ball_y = 0.0
         self.steps = 0
         self.ratio = 0.0
 
@@ -108,25 +109,31 @@ class Kechze(ControlSystem):
 
     def _behind_ball(self) -> bool:
         """The ball is between me and their goal in x, and its heading lies between the posts'."""
-        ball = self.ball
-        me = self.me
+        bx = self.ball_x
         if self.east:
-            if ball.x >= me.x:
+            if bx >= self.me.x:
                 return False
-        elif ball.x <= me.x:
+        elif bx <= self.me.x:
             return False
         gx = self.theirgoal.x
         gy = self.theirgoal.y
-        bt = ball.t
+        bt = self._ball_heading()
         top = jm.atan2(gy + _POST, gx)
         bottom = jm.atan2(gy - _POST, gx)
         return between(0, norm_zero(top - bt), norm_zero(bottom - bt))
 
+    def _ball_heading(self) -> float:
+        """Heading of the "absolute" ball Vec2(EgoBall) + me (kept if it is the zero vector)."""
+        x = self.ball_x
+        y = self.ball_y
+        if sqrt(x * x + y * y) > 0:
+            return jm.atan2(y, x)
+        return jm.atan2(self.egoball.y, self.egoball.x)
+
     def _have_ball(self) -> bool:
-        ball = self.ball
         me = self.me
-        dx = me.x - ball.x
-        dy = me.y - ball.y
+        dx = me.x - self.ball_x
+        dy = me.y - self.ball_y
         return not (sqrt(dx * dx + dy * dy) > _CLOSE_TO_BALL) and self._behind_ball()
 
     def _clear_shot(self) -> bool:
@@ -180,34 +187,61 @@ class Kechze(ControlSystem):
             return norm_pi(heading), 0.0
         return run.t, speed
 
-    def _predict_ego(self, time: int) -> Vec2:
-        """Egocentric ball position ``time`` ms ahead by linear extrapolation (centre if still)."""
-        ball = self.ball
-        tmp = Vec2(ball.x, ball.y)
-        tmp.sub(self.last_ball)
-        dt = self.curr_time - self.last_time
-        tmp.setr(ieee_div(tmp.r, dt) * (time - self.curr_time))
-        if tmp.r == 0:
-            tmp = Vec2(0.0, 0.0)
+    def _predict_ego(self, time: int, heading: bool) -> tuple[float, float, float]:
+        """Egocentric ball position ``time`` ms ahead by linear extrapolation (centre if still).
+
+        Returns (x, y, heading); the heading (NaN when not asked for) is only computed for
+        callers that use it. The original's PREDICT / PREDICT_EGO with Vec2's rules written out:
+        tmp := ball − last_ball; tmp.setr((tmp.r / dt) × (time − now)); a zero result becomes
+        Vec2(0, 0), anything else (NaN included) gets the ball added; then me is subtracted.
+        """
+        atan2 = jm.atan2
+        bx = self.ball_x
+        by = self.ball_y
+        x = bx - self.last_ball_x
+        y = by - self.last_ball_y
+        r = sqrt(x * x + y * y)
+        t = atan2(y, x) if r > 0 else atan2(by, bx)
+        k = ieee_div(r, self.curr_time - self.last_time) * (time - self.curr_time)
+        y = k * jm.sin(t)
+        x = k * jm.cos(t)
+        if k < 0:  # Vec2.setr's flip (never met: speeds and look-aheads are positive)
+            t = t + PI
+            while t >= PI2:
+                t -= PI2
+            while t < 0:
+                t += PI2
+            k = -k
+        if k == 0:
+            x = y = t = 0.0
         else:
-            tmp.add(ball)
-        tmp.sub(self.me)
-        return tmp
+            x = x + bx
+            y = y + by
+            if heading and sqrt(x * x + y * y) > 0:
+                t = atan2(y, x)
+        me = self.me
+        x = x - me.x
+        y = y - me.y
+        if heading:
+            if sqrt(x * x + y * y) > 0:
+                t = atan2(y, x)
+            return x, y, t
+        return x, y, NAN
 
     def _goalie(self, ts: int) -> tuple[float, float]:
         """Ease in front of our goal, toward the ball predicted 0.2 s ahead."""
-        ne = self._predict_ego(GOALIE_LOOK_AHEAD + self.curr_time)
+        nx, ny, _ = self._predict_ego(GOALIE_LOOK_AHEAD + self.curr_time, False)
         ogx = self.ourgoal.x
         ogy = self.ourgoal.y
-        bx = ogx - ne.x
-        by = (ogy - ne.y) / 0.8
+        bx = ogx - nx
+        by = (ogy - ny) / 0.8
         east = self.east
         if sqrt(bx * bx + by * by) < CLOSE_TO_GOAL:
-            x = ne.x + (1.0 if east else -1.0) * (ROBOT_RADIUS + BALL_RADIUS)
-            y = ne.y
+            x = nx + (1.0 if east else -1.0) * (ROBOT_RADIUS + BALL_RADIUS)
+            y = ny
         else:
             x = ogx + (-0.9 if east else 0.9) * ROBOT_RADIUS
-            y = (ogy + ne.y) / 2
+            y = (ogy + ny) / 2
             if y > (ogy + _POST) + ROBOT_RADIUS:
                 y = (ogy + _POST) + ROBOT_RADIUS
             elif y < (ogy - _POST) - ROBOT_RADIUS:
@@ -242,8 +276,9 @@ class Kechze(ControlSystem):
         me = self.me = robot.get_position(curr_time)
         kickball = False
         egoball = self.egoball = robot.get_ball(curr_time)
-        ball = self.ball = Vec2(egoball.x, egoball.y)
-        ball.add(me)
+        # ball := Vec2(EgoBall) + me: the "absolute" ball the original works with (not the true one)
+        bx = self.ball_x = egoball.x + me.x
+        by = self.ball_y = egoball.y + me.y
         ourgoal = self.ourgoal = robot.get_our_goal(curr_time)
         self.theirgoal = robot.get_opponents_goal(curr_time)
         self.mates = robot.get_teammates(curr_time)
@@ -263,10 +298,10 @@ class Kechze(ControlSystem):
                 heading = norm_pi(egoball.t)
             else:
                 heading = norm_pi(self._go_behind_ball())
-        elif self._closest_to(me.x, me.y, ball.x, ball.y):
+        elif self._closest_to(me.x, me.y, bx, by):
             label = "Going to Ball"
             heading = norm_pi(self._go_behind_ball())
-        elif self._closest_to(me.x, me.y, 0.0, 0.0) and ball.r > CENTER_RADIUS:
+        elif self._closest_to(me.x, me.y, 0.0, 0.0) and sqrt(bx * bx + by * by) > CENTER_RADIUS:
             label = "Center"
             wait = Vec2(CENTER_OFFSET, 0) if ourgoal.x > 0 else Vec2(-CENTER_OFFSET, 0)
             wait.sub(me)
@@ -296,7 +331,7 @@ class Kechze(ControlSystem):
                     heading = norm_pi(norm_pi(nearest.t + PI))
                 else:
                     label = "Find Ball"
-                    heading = self._predict_ego(curr_time + DEFAULT_LOOK_AHEAD).t
+                    heading = self._predict_ego(curr_time + DEFAULT_LOOK_AHEAD, True)[2]
 
         player = robot.get_player_number(curr_time)
         if player == 0:
@@ -321,5 +356,6 @@ class Kechze(ControlSystem):
             robot.kick(curr_time)
         robot.set_display_string(label)
         self.last_time = curr_time
-        self.last_ball = Vec2(ball.x, ball.y)
+        self.last_ball_x = bx
+        self.last_ball_y = by
         return OK

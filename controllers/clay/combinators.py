@@ -6,13 +6,21 @@ zeroed with ``setr(0)`` so it keeps its previous heading and its signed zeros, a
 evaluated in the order written. Children's returned vectors are mutated in place, as in the
 original (they are fresh objects, except SweetSpot's stored vector, which LinearAttraction
 rescales on purpose).
+
+The summing nodes (Avoid, WeightedSum) write Vec2's ``setr``/``add`` out as float arithmetic:
+the same operations in the same order, but the heading of the running sum is computed once, from
+the last partial sum that was non-zero (``add`` recomputes it only when the length is > 0), and
+not after every term.
 """
 
 from __future__ import annotations
 
 import logging
+from math import sqrt
 
-from tbsim.geometry.units import HUGE, PI, best_turn_rad
+from tbsim import jmath as jm
+from tbsim.geometry.units import HUGE, PI, PI2, best_turn_rad
+from tbsim.geometry.vec2 import Vec2
 from tbsim.controllers.clay.node import (
     MAX_EMBEDDED,
     BooleanNode,
@@ -27,6 +35,22 @@ from tbsim.controllers.clay.node import (
 log = logging.getLogger("tbsim.controllers.clay")
 
 _HALF_PI = PI / 2
+
+
+def _setr(v: Vec2, r: float) -> None:
+    """Vec2.setr written out (the caller's vector is changed in place, as in the original)."""
+    t = v.t
+    v.r = r
+    v.y = r * jm.sin(t)
+    v.x = r * jm.cos(t)
+    if r < 0:
+        t += PI
+        while t >= PI2:
+            t -= PI2
+        while t < 0:
+            t += PI2
+        v.t = t
+        v.r = -r
 
 
 class v_Average_vv(CachedVectorNode):
@@ -66,11 +90,17 @@ class v_Avoid_va(CachedVectorNode):
         self.obstacles = obstacles
 
     def update(self, t: int) -> None:
+        sin = jm.sin
+        cos = jm.cos
         sphere = self.sphere
         safety = self.safety
         last = self.last
+        heading = last.t
+        # last.setr(0): a zero vector that keeps its heading (signed zeros)
+        ly = 0.0 * sin(heading)
+        lx = 0.0 * cos(heading)
         maxmag = 0.0
-        last.setr(0)
+        nonzero = None
         for o in self.obstacles.value(t):
             r = o.r
             if r < safety:
@@ -79,12 +109,24 @@ class v_Avoid_va(CachedVectorNode):
                 m = (-1 * (sphere - r)) / (sphere - safety)
             else:
                 m = 0.0
-            o.setr(m)
+            _setr(o, m)
             if abs(m) > maxmag:
                 maxmag = abs(m)
-            last.add(o)
-        if last.r > 1.0:
-            last.setr(maxmag)
+            lx = lx + o.x
+            ly = ly + o.y
+            if lx * lx + ly * ly > 0:
+                nonzero = (lx, ly)
+        if nonzero is not None:
+            heading = jm.atan2(nonzero[1], nonzero[0])
+        lr = sqrt(lx * lx + ly * ly)
+        if lr > 1.0:
+            lr = maxmag
+            ly = maxmag * sin(heading)
+            lx = maxmag * cos(heading)
+        last.x = lx
+        last.y = ly
+        last.t = heading
+        last.r = lr
 
 
 class v_LinearAttraction_v(CachedVectorNode):
@@ -147,10 +189,13 @@ class v_Swirl_vv(CachedVectorNode):
         ref = self.reference.value(t).t
         td = -best_turn_rad(ref, obs.t)
         if abs(td) < _HALF_PI:
-            if td < 0:
-                obs.sett(obs.t - _HALF_PI)
-            else:
-                obs.sett(obs.t + _HALF_PI)
+            # obs.sett(obs.t ± π/2) then obs.setr(m): only sett's heading survives the setr
+            a = obs.t - _HALF_PI if td < 0 else obs.t + _HALF_PI
+            while a > PI2:
+                a -= PI2
+            while a < 0:
+                a += PI2
+            obs.t = a
             r = obs.r
             if r < self.safety:
                 m = 1.0
@@ -182,16 +227,31 @@ class v_StaticWeightedSum_va(CachedVectorNode):
         self.weights[i] = weight
 
     def update(self, t: int) -> None:
+        sin = jm.sin
+        cos = jm.cos
         last = self.last
-        last.setr(0)
+        heading = last.t
+        # last.setr(0): a zero vector that keeps its heading (signed zeros)
+        ly = 0.0 * sin(heading)
+        lx = 0.0 * cos(heading)
+        nonzero = None
         embedded = self.embedded
         weights = self.weights
         i = 0
         while i < MAX_EMBEDDED and embedded[i] is not None:
             tmp = embedded[i].value(t)
-            tmp.setr(tmp.r * weights[i])
-            last.add(tmp)
+            _setr(tmp, tmp.r * weights[i])
+            lx = lx + tmp.x
+            ly = ly + tmp.y
+            if lx * lx + ly * ly > 0:
+                nonzero = (lx, ly)
             i += 1
+        if nonzero is not None:
+            heading = jm.atan2(nonzero[1], nonzero[0])
+        last.x = lx
+        last.y = ly
+        last.t = heading
+        last.r = sqrt(lx * lx + ly * ly)
 
 
 class v_Select_vai(CachedVectorNode):
