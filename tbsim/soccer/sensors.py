@@ -117,6 +117,7 @@ class SocSmallSensors:
         atan2 = jm.atan2
         sin = jm.sin
         cos = jm.cos
+        new = Vec2.__new__
         for o in robots:
             ox = o.x
             oy = o.y
@@ -126,7 +127,15 @@ class SocSmallSensors:
             t = atan2(dy, dx) if dr > 0 else atan2(oy, ox)
             nr = 0.0 if dr < RADIUS else dr - RADIUS
             if nr < rng:
-                out.append(Vec2(nr * cos(t), nr * sin(t)))
+                # Vec2(nr·cos t, nr·sin t), built inline (this loop is on every team's hot path)
+                cy = nr * sin(t)
+                cx = nr * cos(t)
+                v = new(Vec2)
+                v.x = cx
+                v.y = cy
+                v.t = atan2(cy, cx)
+                v.r = sqrt(cx * cx + cy * cy)
+                out.append(v)
         return out
 
     def get_teammates(self, t: int) -> list[Vec2]:
