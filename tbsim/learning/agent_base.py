@@ -40,6 +40,8 @@ from tbsim.learning.traces import SparseTraces
 
 __all__ = ["LinearAgent", "TRACE_KINDS", "normalise_trace_kind"]
 
+_add_reduce = np.add.reduce
+
 log = logging.getLogger("tbsim.learning")
 
 #: Trace types of the Sarsa/Q(λ) family (spec §2.9). "none" means λ = 0: z holds only F(s, a).
@@ -186,7 +188,7 @@ class LinearAgent:
     def q(self, observation: Any) -> np.ndarray:
         """Action values Q(observation, ·) under the current weights (a new array)."""
         x = self._checked_features(observation)
-        return self._wt[x].sum(axis=0)
+        return _add_reduce(self._wt.take(x, 0), 0)
 
     def q_values(self, observation: Any) -> np.ndarray:
         """Alias of :meth:`q` (the spec's name)."""
@@ -252,8 +254,15 @@ class LinearAgent:
 
     # -- shared machinery --------------------------------------------------------------------
     def _choose(self, values: list[float]) -> int:
-        return epsilon_greedy(values, self.epsilon if self._learning else self._eval_epsilon,
-                              self._uniform)
+        """ε-greedy with random tie-breaking; the draws are those of :func:`epsilon_greedy`."""
+        eps = self.epsilon if self._learning else self._eval_epsilon
+        uniform = self._uniform
+        if eps > 0.0 and uniform() < eps:
+            return int(uniform() * len(values))
+        qmax = max(values)
+        if values.count(qmax) == 1:
+            return values.index(qmax)
+        return epsilon_greedy(values, 0.0, uniform)
 
     def _checked_action(self, action: int) -> int:
         a = int(action)
@@ -292,19 +301,35 @@ class LinearAgent:
             raise RuntimeError(f"{type(self).__name__}.{what}() called outside an episode; "
                                "call start() first")
 
-    def _mark(self, a: int, x: np.ndarray) -> None:
-        """MARK(z, a, x, kind) of spec §2.1, then the trace-capacity check."""
+    def _mark(self, a: int, x: np.ndarray) -> float:
+        """MARK(z, a, x, kind) of spec §2.1, then the trace-capacity check.
+
+        Returns Q(s, a) = Σ w[F(s, a)] under the current weights: the flat indices are at hand,
+        and a Python sum over eight floats is cheaper than ``ndarray.sum``.
+        """
         A = self.n_actions
-        flats = (x * A + a).tolist()
+        flat_arr = x * A
+        flat_arr += a
+        flats = flat_arr.tolist()
         tr = self._traces
         if self.traces == "accumulating":
             tr.add_many(flats, 1.0)
         else:
             if self.traces == "replacing-clear" and A > 1:
-                tr.remove_many([f + d for f in flats for d in range(-a, A - a) if d])
+                tr.remove_other_actions(x, a, A)
             tr.set_many(flats, 1.0)
         if self.trace_capacity is not None and len(tr) > self.trace_capacity:
             self._enforce_capacity()
+        return sum(self._wf.take(flat_arr).tolist())
+
+    def _values(self, x: np.ndarray) -> list[float]:
+        """Q(s, ·) as a list: one row gather and a column sum (``take`` + ``add.reduce`` is a
+        third cheaper than fancy indexing + ``ndarray.sum`` at this size, same arithmetic)."""
+        return _add_reduce(self._wt.take(x, 0), 0).tolist()
+
+    def _q_sa(self, x: np.ndarray, a: int) -> float:
+        """Q(s, a) summed in the same order as :meth:`_mark` returns it."""
+        return sum(self._wf.take(x * self.n_actions + a).tolist())
 
     def _enforce_capacity(self) -> None:
         """Keepaway's rule: raise zmin by 10% until the live traces fit the capacity."""

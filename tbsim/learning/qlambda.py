@@ -54,7 +54,7 @@ class WatkinsQLambda(PaperOrderingAgent):
         if not self._in_episode:
             self._require_episode("step")
         x = self._features(observation)
-        values = self._wt[x].sum(axis=0).tolist()
+        values = self._values(x)
         if not self._learning:
             a = self._choose(values) if action is None else self._checked_action(action)
             self._x, self._a = x, a
@@ -69,15 +69,15 @@ class WatkinsQLambda(PaperOrderingAgent):
         tr = self._traces
         tr.add_to(self._wf, self.alpha * delta)
         if post:  # S&B-1 Fig. 8.9: behave and cut on the updated values
-            values = self._wt[x].sum(axis=0).tolist()
+            values = self._values(x)
             qmax = max(values)
             a = self._choose(values) if action is None else self._checked_action(action)
         if self.cuts_traces and values[a] != qmax:
             tr.clear()
         else:
             tr.decay(g * self.lam, self.zmin)
-        self._mark(a, x)
-        self._q_last = values[a] if self.stale_q_last else float(self._wt[x, a].sum())
+        q_new = self._mark(a, x)  # Q(s', a'), the executed action, from the updated weights
+        self._q_last = values[a] if self.stale_q_last else q_new
         self.steps += 1
         self._x, self._a = x, a
         return a
@@ -111,7 +111,7 @@ class PengQLambda(LinearAgent):
     def start(self, observation: Any, *, action: int | None = None) -> int:
         self._traces.clear()
         x = self._checked_features(observation)
-        values = self._wt[x].sum(axis=0).tolist()
+        values = self._values(x)
         a = self._choose(values) if action is None else self._checked_action(action)
         self._x, self._a = x, a
         self._in_episode = True
@@ -119,7 +119,7 @@ class PengQLambda(LinearAgent):
 
     def _peng_update(self, reward: float, v_next: float, g: float) -> None:
         x, a = self._x, self._a
-        values = self._wt[x].sum(axis=0).tolist()  # weights changed since s was seen
+        values = self._values(x)  # weights changed since s was seen
         e = reward + g * v_next - max(values)
         e_action = reward + g * v_next - values[a]
         self.last_td_error = e_action
@@ -140,7 +140,7 @@ class PengQLambda(LinearAgent):
         if not self._in_episode:
             self._require_episode("step")
         x_next = self._features(observation)
-        values = self._wt[x_next].sum(axis=0).tolist()
+        values = self._values(x_next)
         a_next = self._choose(values) if action is None else self._checked_action(action)
         if self._learning:
             g = self.gamma if discount is None else discount
@@ -156,7 +156,7 @@ class PengQLambda(LinearAgent):
             g = self.gamma if discount is None else discount
             v_next = 0.0
             if observation is not None and self.bootstrap_on_truncation:
-                v_next = float(self._wt[self._features(observation)].sum(axis=0).max())
+                v_next = max(self._values(self._features(observation)))
             self._peng_update(reward, v_next, g)
         self._traces.clear()
         self._in_episode = False

@@ -80,6 +80,11 @@ def replay(agent: Any, episodes: Sequence[RecordedEpisode]) -> np.ndarray:
     return agent.weights.copy()
 
 
+def _q(W: np.ndarray, x: np.ndarray, a: int) -> float:
+    """Q(s, a) = Σ_j W[j, a], summed left to right like the agents (same rounding)."""
+    return sum(W[x, a].tolist())
+
+
 def _mark(z: np.ndarray, a: int, x: np.ndarray, traces: str) -> None:
     if traces == "accumulating":
         np.add.at(z[:, a], x, 1.0)
@@ -102,7 +107,7 @@ def book_sarsa_lambda(episodes: Sequence[RecordedEpisode], features: Features, n
         T = len(ep.actions)
         for t in range(T):
             x, a, r = xs[t], ep.actions[t], ep.rewards[t]
-            delta = r - float(W[x, a].sum())
+            delta = r - _q(W, x, a)
             _mark(z, a, x, traces)
             if t == T - 1:
                 W += (alpha * delta) * z
@@ -125,7 +130,7 @@ def book_q_lambda(episodes: Sequence[RecordedEpisode], features: Features, n_act
         T = len(ep.actions)
         for t in range(T):
             x, a, r = xs[t], ep.actions[t], ep.rewards[t]
-            delta = r - float(W[x, a].sum())
+            delta = r - _q(W, x, a)
             _mark(z, a, x, traces)
             if t == T - 1:
                 W += (alpha * delta) * z
@@ -153,7 +158,7 @@ def _one_step(episodes: Sequence[RecordedEpisode], features: Features, n_actions
             if t < T - 1:
                 q2 = W[xs[t + 1]].sum(axis=0)
                 target += gamma * (q2.max() if use_max else q2[ep.actions[t + 1]])
-            delta = target - float(W[x, a].sum())
+            delta = target - _q(W, x, a)
             np.add.at(W[:, a], x, alpha * delta)
     return W.T.copy()
 
@@ -243,7 +248,7 @@ def book_sarsa_lambda_closed_loop(env: Any, features: Features, n_actions: int, 
         acts = [a]
         for t in range(max_steps):
             obs, r, terminated, _trunc, _ = env.step(a)
-            delta = r - float(W[x, a].sum())
+            delta = r - _q(W, x, a)
             _mark(z, a, x, traces)
             if terminated or t == max_steps - 1:
                 W += (alpha * delta) * z

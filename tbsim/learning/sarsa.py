@@ -35,11 +35,10 @@ class PaperOrderingAgent(LinearAgent):
         """First observation of an episode: clear the traces, choose, mark F(s0, a)."""
         self._traces.clear()
         x = self._checked_features(observation)
-        values = self._wt[x].sum(axis=0).tolist()
+        values = self._values(x)
         a = self._choose(values) if action is None else self._checked_action(action)
         if self._learning:
-            self._mark(a, x)
-            self._q_last = float(self._wt[x, a].sum())
+            self._q_last = self._mark(a, x)
         self._x, self._a = x, a
         self._in_episode = True
         return a
@@ -53,7 +52,7 @@ class PaperOrderingAgent(LinearAgent):
             delta = reward - self._q_last
             if observation is not None and self.bootstrap_on_truncation:
                 g = self.gamma if discount is None else discount
-                values = self._wt[self._features(observation)].sum(axis=0).tolist()
+                values = self._values(self._features(observation))
                 delta += g * self._truncation_target(values)
             self.last_td_error = delta
             self._update(delta)
@@ -84,7 +83,7 @@ class SarsaLambda(PaperOrderingAgent):
         if not self._in_episode:
             self._require_episode("step")
         x = self._features(observation)
-        values = self._wt[x].sum(axis=0).tolist()
+        values = self._values(x)
         a = self._choose(values) if action is None else self._checked_action(action)
         if self._learning:
             g = self.gamma if discount is None else discount
@@ -93,8 +92,8 @@ class SarsaLambda(PaperOrderingAgent):
             tr = self._traces
             tr.add_to(self._wf, self.alpha * delta)
             tr.decay(g * self.lam, self.zmin)
-            self._mark(a, x)
-            self._q_last = values[a] if self.stale_q_last else float(self._wt[x, a].sum())
+            q_new = self._mark(a, x)  # Q(s', a') recomputed from the updated weights
+            self._q_last = values[a] if self.stale_q_last else q_new
             self.steps += 1
         self._x, self._a = x, a
         return a

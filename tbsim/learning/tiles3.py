@@ -121,14 +121,25 @@ def tiles(
     n = num_tilings
     q = [floor(f * n) for f in floats]
     extras = tuple(ints)
+    fast = isinstance(iht_or_size, IHT) and not readonly
+    get = iht_or_size.dictionary.get if fast else None
     out = []
     for t in range(n):
         key = [t]
         shift = t  # tiling t moves by t*(2i+1) sub-tiles in dimension i
+        step = 2 * t
         for qi in q:
             key.append((qi + shift) // n)  # floor division, also for negative inputs
-            shift += 2 * t
-        out.append(hashcoords(tuple(key) + extras, iht_or_size, readonly))
+            shift += step
+        key.extend(extras)
+        key = tuple(key)
+        if fast:  # inline dictionary hit; getindex only for unseen keys
+            index = get(key)
+            out.append(iht_or_size.getindex(key) if index is None else index)
+        else:
+            out.append(hashcoords(key, iht_or_size, readonly))
+    if fast:
+        return np.array(out, dtype=np.intp)
     return _as_array(out, iht_or_size)
 
 

@@ -56,8 +56,7 @@ class SparseTraces:
     def _insert(self, flat: int, stored: float) -> None:
         n = self._n
         if n == self._idx.size:
-            self._idx = np.concatenate([self._idx, np.zeros(n, dtype=np.intp)])
-            self._val = np.concatenate([self._val, np.zeros(n, dtype=np.float64)])
+            self._grow()
         self._idx[n] = flat
         self._val[n] = stored
         self._pos[flat] = n
@@ -66,17 +65,30 @@ class SparseTraces:
     def set_many(self, flats: Iterable[int], value: float) -> None:
         """Replacing traces: ``z[f] = value`` for every ``f``."""
         stored = value / self._scale
-        pos, val = self._pos, self._val
+        pos, idx, val = self._pos, self._idx, self._val
+        n = self._n
         for f in flats:
             slot = pos.get(f)
             if slot is None:
-                self._insert(f, stored)
-                val = self._val
+                if n == idx.size:
+                    self._n = n
+                    self._grow()
+                    idx, val = self._idx, self._val
+                idx[n] = f
+                val[n] = stored
+                pos[f] = n
+                n += 1
             else:
                 val[slot] = stored
+        self._n = n
         a = abs(stored)
         if a < self._low:
             self._low = a
+
+    def _grow(self) -> None:
+        n = self._idx.size
+        self._idx = np.concatenate([self._idx, np.zeros(n, dtype=np.intp)])
+        self._val = np.concatenate([self._val, np.zeros(n, dtype=np.float64)])
 
     def add_many(self, flats: Iterable[int], value: float) -> None:
         """Accumulating (and dutch) traces: ``z[f] += value`` for every ``f`` (repeats add twice)."""
@@ -103,6 +115,35 @@ class SparseTraces:
             slot = pos.pop(f, None)
             if slot is not None:
                 self._remove_slot(slot, f)
+
+    def remove_other_actions(self, features: np.ndarray, action: int, n_actions: int) -> None:
+        """Clearing: forget the traces of every action but ``action`` on ``features`` (flat
+        index = feature * n_actions + action). One vectorised pass over the live traces, cheaper
+        than probing all (n_actions - 1) * len(features) candidates one by one."""
+        n = self._n
+        if n == 0:
+            return
+        live = self._idx[:n]
+        feature = live // n_actions
+        hit = (feature[:, None] == features[None, :]).any(axis=1)
+        hit &= (live - feature * n_actions) != action
+        victims = hit.nonzero()[0]
+        if victims.size:
+            self._remove_slots(victims)
+
+    def _remove_slots(self, victims: np.ndarray) -> None:
+        """Swap-remove the given slots (ascending array); the last slot is never a victim when
+        they are processed in descending order."""
+        idx, val, pos = self._idx, self._val, self._pos
+        for slot in reversed(victims.tolist()):
+            last = self._n - 1
+            del pos[int(idx[slot])]
+            if slot != last:
+                moved = int(idx[last])
+                idx[slot] = moved
+                val[slot] = val[last]
+                pos[moved] = slot
+            self._n = last
 
     def _remove_slot(self, slot: int, flat: int) -> None:
         last = self._n - 1
@@ -185,23 +226,14 @@ class SparseTraces:
         n = self._n
         val = self._val[:n]
         mags = np.abs(val) if self.signed else val
-        victims = np.flatnonzero(mags < threshold)
+        victims = (mags < threshold).nonzero()[0]  # flatnonzero costs 4x more on small arrays
         if victims.size == 0:
             self._low = float(mags.min())
             return 0
         if victims.size == n:
             self.clear()
             return n
-        idx, pos = self._idx, self._pos
-        for slot in reversed(victims.tolist()):  # descending: the last slot is never a victim
-            last = self._n - 1
-            del pos[int(idx[slot])]
-            if slot != last:
-                moved = int(idx[last])
-                idx[slot] = moved
-                val[slot] = val[last]
-                pos[moved] = slot
-            self._n = last
+        self._remove_slots(victims)
         rest = self._val[: self._n]
         self._low = float((np.abs(rest) if self.signed else rest).min())
         return int(victims.size)

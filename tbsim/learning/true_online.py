@@ -38,7 +38,7 @@ class TrueOnlineSarsaLambda(LinearAgent):
     def start(self, observation: Any, *, action: int | None = None) -> int:
         self._traces.clear()
         x = self._checked_features(observation)
-        values = self._wt[x].sum(axis=0).tolist()
+        values = self._values(x)
         a = self._choose(values) if action is None else self._checked_action(action)
         self._x, self._a = x, a
         self._q_old = 0.0
@@ -47,7 +47,7 @@ class TrueOnlineSarsaLambda(LinearAgent):
 
     def _dutch_update(self, reward: float, q_next: float, g: float) -> None:
         flats = self._x * self.n_actions + self._a
-        q_now = float(self._wt[self._x, self._a].sum())
+        q_now = self._q_sa(self._x, self._a)
         delta = reward + g * q_next - q_now
         self.last_td_error = delta
         tr = self._traces
@@ -71,7 +71,7 @@ class TrueOnlineSarsaLambda(LinearAgent):
         if not self._in_episode:
             self._require_episode("step")
         x_next = self._features(observation)
-        values = self._wt[x_next].sum(axis=0).tolist()
+        values = self._values(x_next)
         a_next = self._choose(values) if action is None else self._checked_action(action)
         if self._learning:
             g = self.gamma if discount is None else discount
@@ -88,7 +88,7 @@ class TrueOnlineSarsaLambda(LinearAgent):
             g = self.gamma if discount is None else discount
             q_next = 0.0  # terminal: the features of a terminal state are zero
             if observation is not None and self.bootstrap_on_truncation:
-                values = self._wt[self._features(observation)].sum(axis=0).tolist()
+                values = self._values(self._features(observation))
                 q_next = values[self._choose(values)]
             self._dutch_update(reward, q_next, g)
         self._traces.clear()

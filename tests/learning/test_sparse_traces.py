@@ -99,3 +99,11 @@ def test_state_round_trip_is_exact():
     a.add_to(w1, 0.3)
     b.add_to(w2, 0.3)
     assert np.array_equal(w1, w2)
+
+
+def test_clearing_removes_only_other_actions_on_the_given_features():
+    store = SparseTraces()
+    A = 4
+    store.set_many([3 * A + 0, 3 * A + 2, 5 * A + 1, 7 * A + 3, 3 * A + 1], 1.0)
+    store.remove_other_actions(np.array([3, 7]), 1, A)
+    assert set(store.as_dict()) == {5 * A + 1, 3 * A + 1}
