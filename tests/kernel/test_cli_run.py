@@ -1,0 +1,70 @@
+"""`tbsim run` / `tbsim snapshot` from the command line: output formats, frames, errors."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+STOCK = ROOT / "descriptions" / "robocup.dsc"
+
+
+def tbsim(*args, **kw):
+    return subprocess.run([sys.executable, "-m", "tbsim", *map(str, args)], capture_output=True,
+                          text=True, cwd=ROOT, **kw)
+
+
+def test_json_is_exactly_one_object_with_the_documented_keys():
+    proc = tbsim("run", STOCK, "--json", "--timeout", "2000", "--fast")
+    assert proc.returncode == 0
+    data = json.loads(proc.stdout)
+    assert proc.stdout.count("\n") == 1
+    assert set(data) == {"file", "seed", "math", "trials"} and data["seed"] == 3
+    (trial,) = data["trials"]
+    assert {"west", "east", "steps", "sim_time_ms", "goals"} <= set(trial)
+    assert trial["steps"] == 41 and trial["sim_time_ms"] == 2000
+
+
+def test_plain_output_prints_goal_lines_then_the_score(tmp_path):
+    proc = tbsim("run", STOCK, "--seed", "3", "--timeout", "100000", "--fast")
+    assert proc.returncode == 0
+    lines = proc.stdout.splitlines()
+    assert lines[-1].startswith("trial 1: West ")
+    for line in lines[:-1]:
+        w, e = line.split()
+        assert w.isdigit() and e.isdigit()
+
+
+def test_quiet_prints_nothing():
+    proc = tbsim("run", STOCK, "--quiet", "--timeout", "500")
+    assert proc.returncode == 0 and proc.stdout == ""
+
+
+def test_snapshot_and_frames_write_svg(tmp_path):
+    out = tmp_path / "kickoff.svg"
+    proc = tbsim("snapshot", STOCK, out, "--step", "3")
+    assert proc.returncode == 0, proc.stderr
+    svg = out.read_text()
+    assert svg.startswith("<svg") and svg.count("<polygon") + svg.count("<circle") >= 11  # 10 robots, ball
+    frames = tmp_path / "frames"
+    proc = tbsim("run", STOCK, "--timeout", "500", "--frames", frames, "--every", "5", "--quiet")
+    assert proc.returncode == 0, proc.stderr
+    names = sorted(p.name for p in frames.iterdir())
+    assert names == ["frame-t01-000000.svg", "frame-t01-000005.svg", "frame-t01-000010.svg"]
+
+
+def test_bad_input_gets_a_positioned_error_and_status_2(tmp_path):
+    bad = tmp_path / "bad.dsc"
+    bad.write_text("timeout 100\nrobot EDU.gatech.cc.is.abstractrobot.SocSmallSim NoSuchTeam 0 0 0 x0 x0 1\n")
+    proc = tbsim("run", bad)
+    assert proc.returncode == 2
+    assert proc.stderr.startswith(f"{bad}:2:")
+    assert "NoSuchTeam" in proc.stderr and "Traceback" not in proc.stderr
+    missing = tbsim("run", tmp_path / "nope.dsc")
+    assert missing.returncode == 2 and "Traceback" not in missing.stderr
+    zero = tmp_path / "zero.dsc"
+    zero.write_text("timestep 0\ntimeout 100\n")
+    proc = tbsim("run", zero)
+    assert proc.returncode == 2 and "timestep" in proc.stderr
