@@ -21,6 +21,8 @@ COMMANDS = (
     "run",
     "snapshot",
     "plugins",
+    "batch",
+    "tournament",
 )
 
 
