@@ -23,8 +23,13 @@ Episode protocol::
     agent.end(reward)                    # true terminal: no bootstrap
     agent.end(reward, observation=obs)   # time-limit truncation: bootstraps if enabled
 
-``step`` takes an optional ``discount`` (γ^k for a k-step SMDP decision) and ``action`` (execute
-this action instead of choosing one: replaying a recorded trajectory, demonstrations).
+``step`` takes an optional ``discount`` (γ^k for a k-step SMDP decision; it replaces γ in the
+bootstrap and in the trace decay, which becomes γ^k·λ) and ``action`` (execute this action instead
+of choosing one: replaying a recorded trajectory, demonstrations).
+
+Exploration and ties: see :mod:`tbsim.learning.policy` (one seeded ``numpy.random.Generator`` per
+agent; greedy ties broken uniformly at random). Traces: see :mod:`tbsim.learning.traces` (sparse,
+cut off below ``zmin``, default 0.01; ``zmin=0`` is exact).
 """
 
 from __future__ import annotations
@@ -173,7 +178,8 @@ class LinearAgent:
 
     def set_learning(self, on: bool, *, epsilon: float | None = None) -> None:
         """Turn learning on or off. Off: no updates, no traces, and actions are ε-greedy with
-        ``epsilon`` (default 0, i.e. greedy with random tie-breaking)."""
+        ``epsilon`` (default 0, i.e. greedy with random tie-breaking). Switch between episodes:
+        an episode started with learning off has no ``Q_last`` or traces to continue from."""
         self._learning = bool(on)
         self._eval_epsilon = 0.0 if epsilon is None else _check_unit("epsilon", epsilon)
 
