@@ -59,7 +59,10 @@ def generated(lines: int, with_define: bool) -> str:
 def dense(lines: int) -> str:
     """Every line a statement: the worst case per line (about 10 tokens on each)."""
     robot = "robot EDU.gatech.cc.is.abstractrobot.SocSmallSim AIKHomoG -.15 .5 0 xEAEA00 xFFFFFF 1"
-    wall = "linearobject EDU.cmu.cs.coral.simulation.LinearObstacleSim -9.92 -9.97 10.03 -9.97 0.1 X808080 X808080 1"
+    wall = (
+        "linearobject EDU.cmu.cs.coral.simulation.LinearObstacleSim"
+        " -9.92 -9.97 10.03 -9.97 0.1 X808080 X808080 1"
+    )
     return "\n".join(robot if i % 2 else wall for i in range(lines)) + "\n"
 
 
@@ -70,7 +73,10 @@ def main() -> None:
 
     start = time.perf_counter()
     statement_parser()
-    print(f"building the lark parser (once per process): {1000 * (time.perf_counter() - start):.1f} ms")
+    print(
+        "building the lark parser (once per process):"
+        f" {1000 * (time.perf_counter() - start):.1f} ms"
+    )
 
     for label, path in (("largest corpus file", CORPUS_LARGEST), ("stock robocup.dsc", STOCK)):
         if not path.exists():
@@ -78,7 +84,10 @@ def main() -> None:
             continue
         text = read(path)
         n_lines = len(text.splitlines())
-        print(f"{label} ({n_lines} lines): {1000 * best_of(text, args.repeat):.2f} ms (best of {args.repeat})")
+        print(
+            f"{label} ({n_lines} lines):"
+            f" {1000 * best_of(text, args.repeat):.2f} ms (best of {args.repeat})"
+        )
 
     print("generated files, a statement on every line:")
     for lines in (25_000, 50_000, 100_000):
@@ -87,7 +96,9 @@ def main() -> None:
         print(f"  {lines:>7} lines: {seconds:.3f} s  ({1e6 * seconds / lines:.1f} us/line)")
 
     for with_define in (False, True):
-        path_name = "token-by-token pass 1 (file has a define)" if with_define else "line-copying pass 1"
+        path_name = (
+            "token-by-token pass 1 (file has a define)" if with_define else "line-copying pass 1"
+        )
         print(f"generated files, {path_name}:")
         for lines in (25_000, 50_000, 100_000):
             text = generated(lines, with_define)

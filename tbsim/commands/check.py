@@ -1,7 +1,8 @@
 """``tbsim check FILE... [--strict] [--json]``: parse .dsc files and give a verdict for each.
 
-One line per file (``FILE: ok (N entities)``, then its warnings; or its error with the line and a
-caret). Exit 0 when every file parsed, 2 otherwise. ``--json`` prints the parsed models instead.
+One verdict per file: ``FILE: ok (N entities)`` followed by its warnings (indented), or its error
+as ``FILE:LINE:COL: error: message`` with the line and a caret. Exit 0 when every file parsed,
+2 otherwise. ``--json`` prints the parsed models instead.
 """
 
 from __future__ import annotations
@@ -55,9 +56,10 @@ def run(args: argparse.Namespace) -> int:
                 where = {"file": pos.file, "line": pos.line, "col": pos.col} if pos else None
                 results.append({"path": name, "ok": False, "error": exc.message, "pos": where})
                 print(exc.format(), file=sys.stderr)
+            elif exc.pos is None:
+                print(f"{name}: error: {exc.message}")
             else:
-                print(f"{name}: error" if exc.pos is None else f"{name}: error at line {exc.pos.line}")
-                print(_indent(exc.format()))
+                print(exc.format())
             continue
         if args.json:
             results.append({"ok": True, **scene.to_json_dict()})

@@ -68,12 +68,12 @@ class SceneBuilder:
         self.offsets = pre.offsets
         self.skip_extra_args = skip_extra_args
         self.settings: dict[str, Any] = {}
+        self.setting_positions: dict[str, SourcePos] = {}
         self.dictionary: dict[str, str] = {}
         self.metadata: dict[str, str] = {}
         self.entities: list[ObjectEntity | LinearObjectEntity | RobotEntity] = []
         self.seed_statements: list[tuple[int, int]] = []
         self.warnings: list[TbsimWarning | _Counted] = []
-        self.trials_pos: SourcePos | None = None
         self.last_number = 0.0  # StreamTokenizer's nval: what a quoted colour reads (a quirk)
         self.previous: Tree | None = None  # the item before the current one
         self.skipped: list[Token] = []
@@ -104,17 +104,24 @@ class SceneBuilder:
             self.warn(self._corruption_message(token.value, reading, directive, index, last), token)
         return reading.value
 
-    def _corruption_message(self, text: str, reading: Any, directive: str, index: int, last: bool) -> str:
+    def _corruption_message(
+        self, text: str, reading: Any, directive: str, index: int, last: bool
+    ) -> str:
         if reading.stock_number is None:  # Infinity / NaN: a word to pass 2
             return (
                 f"{directive} {text}: TeamBots 2.0e writes this number as {reading.java_text},"
                 " a word, and rejects the file; tbsim reads it as written"
             )
         cast = SINGLE_NUMBER.get(directive)
-        how = f"its preprocessor writes {reading.java_text} and its reader takes {reading.stray_word} for a separate word"
+        how = (
+            f"its preprocessor writes {reading.java_text} and its reader takes"
+            f" {reading.stray_word} for a separate word"
+        )
         if cast is not None:
             stock = reading.stock_number
-            shown = java_long(stock) if cast == "long" else java_int(stock) if cast == "int" else stock
+            shown = (
+                java_long(stock) if cast == "long" else java_int(stock) if cast == "int" else stock
+            )
             return (
                 f"{directive} {text}: TeamBots 2.0e reads this as {directive} {shown} ({how});"
                 " tbsim reads the number as written"
@@ -163,7 +170,8 @@ class SceneBuilder:
             return True
         if not (flag_is(text, "on") or flag_is(text, "off")):
             self.warn(
-                f"{directive}: {text!r} is neither on nor off; TeamBots leaves the setting unchanged",
+                f"{directive}: {text!r} is neither on nor off;"
+                " TeamBots leaves the setting unchanged",
                 token,
             )
         return None
@@ -207,6 +215,7 @@ class SceneBuilder:
             entities=tuple(self.entities),
             warnings=tuple(warnings),
             seed_statements=tuple(self.seed_statements),
+            setting_positions=tuple(self.setting_positions.items()),
         )
 
     def _flush_unknown(self) -> None:
@@ -246,7 +255,8 @@ class SceneBuilder:
         self.skip_summary = [line]
         self.warnings.append(
             _Counted(
-                f"{directive}: skipped {len(skipped)} extra argument{'s' if len(skipped) > 1 else ''}"
+                f"{directive}: skipped {len(skipped)} extra"
+                f" argument{'s' if len(skipped) > 1 else ''}"
                 f" ({values}) after its last one (skip_extra_args); TeamBots 2.0e rejects them",
                 self.skip_summary,
                 self.source.warning("", self.pos(skipped[0])),
@@ -309,7 +319,9 @@ class SceneBuilder:
         fg = self.colour(rest[4], d, 5)
         bg = self.colour(rest[5], d, 6)
         vision = java_int(self.number(rest[6], d, 7, True))
-        self.entities.append(ObjectEntity(cls.value, x, y, theta, radius, fg, bg, vision, self.pos(kw)))
+        self.entities.append(
+            ObjectEntity(cls.value, x, y, theta, radius, fg, bg, vision, self.pos(kw))
+        )
 
     def on_linearobject(self, item: Tree) -> None:
         kw, cls, *rest = item.children
@@ -352,14 +364,18 @@ class SceneBuilder:
 
     # -- scalar directives -----------------------------------------------------------------------
 
+    def set(self, name: str, value: Any, item: Tree) -> None:
+        """Set a Settings field (the last statement wins) and remember where it was set."""
+        self.settings[name] = value
+        self.setting_positions[name] = self.pos(item.children[0])
+
     def _one_number(self, item: Tree) -> float:
         return self.number(item.children[1], str(item.data), 0, True)
 
     def on_bounds(self, item: Tree) -> None:
         args = item.children[1:]
-        self.settings["bounds"] = tuple(
-            self.number(tok, "bounds", i, i == 3) for i, tok in enumerate(args)
-        )
+        bounds = tuple(self.number(tok, "bounds", i, i == 3) for i, tok in enumerate(args))
+        self.set("bounds", bounds, item)
 
     def on_seed(self, item: Tree) -> None:
         value = java_long(self._one_number(item))
@@ -369,17 +385,17 @@ class SceneBuilder:
                 " seeds counted from -1 (or from the previous seed)",
                 item.children[0],
             )
-        self.settings["seed"] = value
+        self.set("seed", value, item)
         self.seed_statements.append((len(self.entities), value))
 
     def on_time(self, item: Tree) -> None:
-        self.settings["time"] = self._one_number(item)
+        self.set("time", self._one_number(item), item)
 
     def on_timeout(self, item: Tree) -> None:
-        self.settings["timeout"] = java_long(self._one_number(item))
+        self.set("timeout", java_long(self._one_number(item)), item)
 
     def on_timestep(self, item: Tree) -> None:
-        self.settings["timestep"] = java_long(self._one_number(item))
+        self.set("timestep", java_long(self._one_number(item)), item)
 
     on_maxtimestep = on_timestep  # TeamBots treats maxtimestep as timestep (spec §2.7)
 
@@ -392,52 +408,53 @@ class SceneBuilder:
                 " (TeamBots 2.0e: bad format near 'trials')",
                 token,
             )
-        if self.trials_pos is not None:
+        if "trials" in self.settings:
+            first = self.setting_positions["trials"]
             self.warn(
-                f"trials: only the first trials statement counts (line {self.trials_pos.line});"
+                f"trials: only the first trials statement counts (line {first.line});"
                 " TeamBots ignores this one",
                 item.children[0],
             )
             return
-        self.trials_pos = self.pos(item.children[0])
-        self.settings["trials"] = value
+        self.set("trials", value, item)
 
     def on_windowsize(self, item: Tree) -> None:
         width, height = item.children[1:]
-        self.settings["window_size"] = (
+        size = (
             java_int(self.number(width, "windowsize", 0, False)),
             java_int(self.number(height, "windowsize", 1, True)),
         )
+        self.set("window_size", size, item)
 
     def on_background(self, item: Tree) -> None:
-        self.settings["background"] = self.colour(item.children[1], "background", 0)
+        self.set("background", self.colour(item.children[1], "background", 0), item)
 
     def on_background_image(self, item: Tree) -> None:
         token = item.children[1]
-        self.settings["background_image"] = (
-            string_value(token.value) if token.type == "STRING" else token.value
-        )
+        name = string_value(token.value) if token.type == "STRING" else token.value
+        self.set("background_image", name, item)
 
     def on_graphics(self, item: Tree) -> None:
         if self.flag(item.children[1], "graphics", "off"):
-            self.settings["graphics"] = False
+            self.set("graphics", False, item)
 
     def _view_flag(self, item: Tree) -> None:
         name = _FLAG_FIELDS[str(item.data)]
         directive = "view_robot_IDs" if name == "view_robot_ids" else name
         if self.flag(item.children[1], directive, "on"):
-            self.settings[name] = True
+            self.set(name, True, item)
 
     on_view_robot_trails = on_view_robot_ids = on_view_robot_state = _view_flag
     on_view_object_info = on_view_icons = _view_flag
 
     def on_vision_noise(self, item: Tree) -> None:
         mean, stddev, seed = item.children[1:]
-        self.settings["vision_noise"] = (
+        noise = (
             self.number(mean, "vision_noise", 0, False),
             self.number(stddev, "vision_noise", 1, False),
             java_long(self.number(seed, "vision_noise", 2, True)),
         )
+        self.set("vision_noise", noise, item)
 
     def on_dictionary(self, item: Tree) -> None:
         keyword, key, value = item.children

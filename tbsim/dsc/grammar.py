@@ -63,7 +63,7 @@ def grammar_text() -> str:
 
 @lru_cache(maxsize=1)
 def statement_parser() -> Lark:
-    """The pass-2 parser: LALR with a contextual lexer, so a keyword in a class-name slot is a word."""
+    """The pass-2 parser: LALR, contextual lexer (a keyword in a class-name slot is a word)."""
     return Lark(
         grammar_text(),
         parser="lalr",

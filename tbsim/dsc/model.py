@@ -202,6 +202,12 @@ class Scene:
     #: Every `seed` statement as (number of entities before it, its value). TeamBots' seed
     #: counter is an ordinary statement: entities before a `seed` count from -1 (spec §2.8).
     seed_statements: tuple[tuple[int, int], ...] = field(default=())
+    #: For each setting a statement set: (Settings field name, where that statement's keyword is).
+    setting_positions: tuple[tuple[str, SourcePos], ...] = field(default=())
+
+    def settings_pos(self, name: str) -> SourcePos | None:
+        """Where the statement that set ``Settings.<name>`` stands (the last one), or None."""
+        return dict(self.setting_positions).get(name)
 
     @property
     def objects(self) -> tuple[ObjectEntity | LinearObjectEntity, ...]:

@@ -1,4 +1,4 @@
-"""Pass 1 of TeamBots' reader, the preprocessor (``EDU.cmu.cs.coral.util.PreProcessor``, spec §2.4).
+"""Pass 1 of TeamBots' reader: the preprocessor (``EDU.cmu.cs.coral.util.PreProcessor``, §2.4).
 
 It tokenizes the whole file with line ends as tokens and writes a text for pass 2: ``define``
 statements vanish and later words that name a macro become its value; a ``dictionary`` line
@@ -227,7 +227,7 @@ class _Pass1:
         return v_end
 
     def dictionary(self, start: int, pos: int) -> int:
-        """``dictionary KEY rest of line`` becomes ``dictionary KEY "rest joined"`` (spec §2.4.2)."""
+        """``dictionary KEY rest of line`` becomes ``dictionary KEY "rest joined"`` (§2.4.2)."""
         text = self.text
         kind, k_start, k_end = self.next_token(pos)
         if kind in ("NEWLINE", "EOF"):
@@ -236,7 +236,11 @@ class _Pass1:
             self._placeholder_in(k_start)
             raise PreprocessError(
                 f"dictionary: the key must be a word, got {self._describe(kind, k_start, k_end)}"
-                + (" (TeamBots 2.0e would store the value under 'null')" if kind == "NUMBER" else ""),
+                + (
+                    " (TeamBots 2.0e would store the value under 'null')"
+                    if kind == "NUMBER"
+                    else ""
+                ),
                 k_start,
             )
         key = text[k_start:k_end]
@@ -263,7 +267,7 @@ class _Pass1:
                 self._placeholder_in(t_start)
                 raise PreprocessError(
                     f"dictionary {key}: punctuation {token!r} in the value"
-                    ' (TeamBots 2.0e crashes here); put the value in double quotes',
+                    " (TeamBots 2.0e crashes here); put the value in double quotes",
                     t_start,
                 )
             at = t_end
@@ -343,7 +347,8 @@ class _Pass1:
             out += start - last
             original = text[start:end]
             if len(replacement) != len(original) or (
-                ("\n" in replacement or "\n" in original) and _blank(replacement) != _blank(original)
+                ("\n" in replacement or "\n" in original)
+                and _blank(replacement) != _blank(original)
             ):
                 moves.append((out, out + len(replacement), start, end))
             pieces.append(replacement)
@@ -354,7 +359,7 @@ class _Pass1:
 
 
 def preprocess(source: SourceText, *, block_comments: bool = False) -> Preprocessed:
-    """Run pass 1 over a source text. Raises :class:`PreprocessError` for a malformed define/dictionary."""
+    """Run pass 1 over a source text; :class:`PreprocessError` for a malformed define/dictionary."""
     return _Pass1(source, block_comments).run()
 
 

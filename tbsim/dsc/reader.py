@@ -1,4 +1,4 @@
-"""Reading a .dsc file: pass 1, the lark parse (pass 2), and turning every failure into a TbsimError.
+"""Reading a .dsc file: pass 1, the lark parse (pass 2), and every failure as a TbsimError.
 
 Nothing a user can put in a file gets out of here as anything but :class:`TbsimError`: lark's
 errors become "robot: argument 8 (visionclass) must be a number, got word 'robot'" with the
@@ -18,7 +18,13 @@ from .builder import SceneBuilder, describe_token
 from .directives import ARGUMENTS, KIND_TEXT, argument, describe_argument
 from .grammar import DIRECTIVE_OF_TERMINAL, statement_parser
 from .model import Scene
-from .preprocessor import PreprocessError, Preprocessed, placeholder_message, preprocess, warnings_of
+from .preprocessor import (
+    PreprocessError,
+    Preprocessed,
+    placeholder_message,
+    preprocess,
+    warnings_of,
+)
 from .source import SourceText
 
 _BOMS = ("\ufeff", "\xef\xbb\xbf")  # a decoded and a Latin-1-decoded UTF-8 byte-order mark
@@ -43,10 +49,12 @@ def parse_text(
         raise TbsimError(f"{filename}: internal error while reading this file: {exc!r}") from exc
 
 
-def _parse(text: str, filename: str, strict: bool, block_comments: bool, skip_extra_args: bool) -> Scene:
+def _parse(
+    text: str, filename: str, strict: bool, block_comments: bool, skip_extra_args: bool
+) -> Scene:
     bom = next((b for b in _BOMS if text.startswith(b)), None)
     if bom:
-        text = " " * len(bom) + text[len(bom):]
+        text = " " * len(bom) + text[len(bom) :]
     source = SourceText(filename, text)
     try:
         pre = preprocess(source, block_comments=block_comments)
@@ -110,7 +118,8 @@ def _token_error(exc: UnexpectedToken, pre: Preprocessed, source: SourceText) ->
         where = _pos(pre, source, token) if not at_end else None
         return source.error(
             f"unexpected {describe_token(token)} where a directive must start; it comes from a"
-            " macro value or quoted text that the preprocessor pasted here (TeamBots 2.0e: bad format)",
+            " macro value or quoted text that the preprocessor pasted here"
+            " (TeamBots 2.0e: bad format)",
             where,
         )
     directive = DIRECTIVE_OF_TERMINAL[keyword.type]
@@ -121,7 +130,8 @@ def _token_error(exc: UnexpectedToken, pre: Preprocessed, source: SourceText) ->
             _pos(pre, source, keyword),
         )
     _, kind = argument(directive, consumed)
-    message = f"{directive}: {which} must be {KIND_TEXT.get(kind, 'something else')}, got {describe_token(token)}"
+    expected = KIND_TEXT.get(kind, "something else")
+    message = f"{directive}: {which} must be {expected}, got {describe_token(token)}"
     if token.type in DIRECTIVE_OF_TERMINAL:
         message += f"; is an argument missing? {token.value!r} starts the next statement"
     if token.type == "STRING" and kind == "num":
@@ -129,7 +139,9 @@ def _token_error(exc: UnexpectedToken, pre: Preprocessed, source: SourceText) ->
     return source.error(message, _pos(pre, source, token))
 
 
-def _character_error(exc: UnexpectedCharacters, pre: Preprocessed, source: SourceText) -> TbsimError:
+def _character_error(
+    exc: UnexpectedCharacters, pre: Preprocessed, source: SourceText
+) -> TbsimError:
     offset = exc.pos_in_stream
     where = source.pos(pre.offsets.source_offset(offset)) if pre.offsets else source.pos(offset)
     char = pre.text[offset] if 0 <= offset < len(pre.text) else ""
