@@ -2,17 +2,20 @@
 
     python3 bench/bench_parse.py [--repeat N]
 
-* the largest corpus file (2,013 lines) and the stock robocup.dsc: best of N parses, plus the
-  first parse in the process (which includes building the lark parser once);
+* the largest corpus file (2,013 lines) and the stock robocup.dsc: best of N parses, and the
+  first load in a fresh interpreter (which includes building the lark parser once);
 * generated files of 25,000 / 50,000 / 100,000 lines, made by repeating the stock robocup.dsc
   (comments, blank lines, two-line statements), to show that the time per line stays flat;
 * the same sizes with a `define` at the top, which sends pass 1 down its token-by-token path;
 * files with a statement on every line (the worst case per line).
+
+Times are CPU seconds of this process (time.process_time), best of N.
 """
 
 from __future__ import annotations
 
 import argparse
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -36,11 +39,13 @@ def read(path: Path) -> str:
 
 
 def best_of(text: str, repeat: int) -> float:
+    """Best CPU time of ``repeat`` parses (CPU time, so that other processes on a shared
+    machine disturb the figure less than they disturb wall-clock time)."""
     best = float("inf")
     for _ in range(repeat):
-        start = time.perf_counter()
+        start = time.process_time()
         parse_text(text, "bench.dsc")
-        best = min(best, time.perf_counter() - start)
+        best = min(best, time.process_time() - start)
     return best
 
 
@@ -66,6 +71,19 @@ def dense(lines: int) -> str:
     return "\n".join(robot if i % 2 else wall for i in range(lines)) + "\n"
 
 
+def cold_process_ms(path: Path) -> tuple[float, float]:
+    """(import tbsim.dsc, first load) in a fresh interpreter, in ms: what `tbsim check` pays."""
+    code = (
+        "import time; t0 = time.perf_counter(); from tbsim.dsc import load; "
+        "t1 = time.perf_counter(); load(%r); t2 = time.perf_counter(); "
+        "print(1000 * (t1 - t0), 1000 * (t2 - t1))" % str(path)
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, check=True
+    ).stdout.split()
+    return float(out[0]), float(out[1])
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
@@ -78,6 +96,13 @@ def main() -> None:
         f" {1000 * (time.perf_counter() - start):.1f} ms"
     )
 
+    if CORPUS_LARGEST.exists():
+        runs = [cold_process_ms(CORPUS_LARGEST) for _ in range(3)]
+        imp, first = min(runs, key=lambda r: r[1])
+        print(
+            f"fresh process, largest corpus file: import tbsim.dsc {imp:.1f} ms,"
+            f" first load {first:.1f} ms (wall clock, includes building the parser)"
+        )
     for label, path in (("largest corpus file", CORPUS_LARGEST), ("stock robocup.dsc", STOCK)):
         if not path.exists():
             print(f"{label}: {path} not found, skipped")

@@ -22,6 +22,9 @@ from .preprocessor import Preprocessed, string_value
 from .source import SourceText
 from .values import decimal_colour, flag_is, hex_colour
 
+#: TeamBots' object array (and control-system array) holds 1000 entries (spec §2.8).
+MAX_ENTITIES = 1000
+
 _FLAG_FIELDS = {
     "view_robot_trails": "view_robot_trails",
     "view_robot_ids": "view_robot_ids",
@@ -200,6 +203,12 @@ class SceneBuilder:
         self._flush_skipped()
         if not items:
             self.warn("no statements: the scene is empty", pos=self.source.pos_at(1, 1))
+        if len(self.entities) > MAX_ENTITIES:
+            self.warn(
+                f"{len(self.entities)} entities: TeamBots 2.0e loads at most {MAX_ENTITIES}"
+                f" objects and crashes at entity {MAX_ENTITIES + 1} (here); tbsim loads them all",
+                pos=self.entities[MAX_ENTITIES].pos,
+            )
         settings = Settings(**self.settings)
         if self.dictionary or self.metadata:
             settings = replace(

@@ -7,7 +7,10 @@ position of the offending token, and any other failure is reported as an error t
 
 from __future__ import annotations
 
+import gc
 import os
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 from lark import Token, Tree
 from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput, UnexpectedToken
@@ -63,15 +66,16 @@ def _parse(
     if pre.placeholders:
         first = pre.placeholders[0]
         raise source.error(placeholder_message(pre.placeholders), source.pos(first.offset))
-    tree = _parse_statements(pre, source)
-    builder = SceneBuilder(source, pre, skip_extra_args=skip_extra_args)
-    if bom:
-        builder.warn(
-            "UTF-8 byte-order mark ignored (TeamBots reads it as part of the first word)",
-            pos=source.pos_at(1, 1),
-        )
-    builder.warnings.extend(warnings_of(pre, source))
-    scene = builder.build(tree, filename)
+    with _collector_paused(len(pre.text) > _LARGE_TEXT):
+        tree = _parse_statements(pre, source)
+        builder = SceneBuilder(source, pre, skip_extra_args=skip_extra_args)
+        if bom:
+            builder.warn(
+                "UTF-8 byte-order mark ignored (TeamBots reads it as part of the first word)",
+                pos=source.pos_at(1, 1),
+            )
+        builder.warnings.extend(warnings_of(pre, source))
+        scene = builder.build(tree, filename)
     if strict and scene.warnings:
         first = scene.warnings[0]
         more = len(scene.warnings) - 1
@@ -82,6 +86,28 @@ def _parse(
             first.source_line,
         )
     return scene
+
+
+#: Above this many characters the cyclic garbage collector pauses during the parse.
+_LARGE_TEXT = 200_000
+
+
+@contextmanager
+def _collector_paused(pause: bool) -> Iterator[None]:
+    """Pause Python's cycle collector while a big file's tokens and trees pile up.
+
+    The parse allocates a million acyclic objects for a 100,000-line file, and the collector's
+    repeated passes over them made the time per line grow with the file (measured 45 -> 56 us
+    per line from 12,500 to 100,000 lines; flat with the collector paused).
+    """
+    if not pause or not gc.isenabled():
+        yield
+        return
+    gc.disable()
+    try:
+        yield
+    finally:
+        gc.enable()
 
 
 def _parse_statements(pre: Preprocessed, source: SourceText) -> Tree:

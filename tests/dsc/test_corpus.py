@@ -18,6 +18,7 @@ from tbsim.errors import TbsimError
 REPO = Path(__file__).parents[2]
 STOCK = REPO / "descriptions" / "robocup.dsc"
 CORPUS = REPO.parent / "shared" / "corpus" / "dsc"
+STOCK_TREE = REPO.parent / "shared" / "corpus" / "teambots-2.0e"
 
 needs_corpus = pytest.mark.skipif(not (CORPUS / "INDEX.tsv").exists(), reason="no ../shared/corpus")
 
@@ -236,3 +237,14 @@ def test_every_corpus_file_gets_the_right_verdict() -> None:
     print("\ncorpus verdicts:", dict(counts))
     assert not wrong, wrong
     assert sum(counts.values()) == len(rows) == 152
+
+
+@pytest.mark.skipif(not STOCK_TREE.exists(), reason="no ../shared/corpus/teambots-2.0e")
+def test_every_stock_distribution_file_parses_cleanly() -> None:
+    paths = sorted(STOCK_TREE.rglob("*.dsc"))
+    assert len(paths) == 15
+    for path in paths:
+        scene = load(path)
+        assert scene.entities and not scene.warnings, path
+    # the shipped stock file is byte-identical to the distribution's (scripts pick lines by number)
+    assert STOCK.read_bytes() == (STOCK_TREE / "Domains/SoccerBots/teams/robocup.dsc").read_bytes()

@@ -120,6 +120,14 @@ def test_plain_numbers_do_not_warn() -> None:
     assert not parse_text("seed 9999999 time 0.001 timeout 600000").warnings
 
 
+def test_more_than_1000_entities_warns() -> None:
+    scene = parse_text("object C 0 0 0 0 x0 x0 0\n" * 1001)
+    assert len(scene.entities) == 1001
+    (warning,) = scene.warnings
+    assert warning.pos.line == 1001 and "at most 1000" in warning.message
+    assert not parse_text("object C 0 0 0 0 x0 x0 0\n" * 1000).warnings
+
+
 def test_empty_file_is_an_empty_scene_with_a_warning() -> None:
     scene = parse_text("// only comments\n\n")
     assert scene.entities == () and "no statements" in scene.warnings[0].message

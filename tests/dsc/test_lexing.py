@@ -268,3 +268,36 @@ def test_non_ascii_bytes_in_comments() -> None:
 def test_positions_are_of_the_statement_keyword() -> None:
     scene = parse_text("\n\n   object C\n 1 2 3 4 x0 x0 0")
     assert (scene.entities[0].pos.line, scene.entities[0].pos.col) == (3, 4)
+
+
+def _spec_class(ch: str) -> str:
+    """The character classes of spec §2.2, written out independently of the grammar."""
+    code = ord(ch)
+    if code <= 0x20:
+        return "blank"
+    if ch == "/":
+        return "comment"
+    if ch == '"':
+        return "string"
+    if ch == "'":
+        return "sq_string"
+    if ch in "0123456789.":
+        return "number"
+    if "a" <= ch <= "z" or 0x41 <= code <= 0x5F or code >= 0xA0:
+        return "word"
+    return "ordinary"  # ! # $ % & ( ) * + , : ; < = > ? @ ` { | } ~ DEL 0x80-0x9F, and a lone -
+
+
+def test_character_classes_of_the_grammar_match_the_spec() -> None:
+    from tbsim.dsc.grammar import pass1_token_pattern
+
+    pattern = pass1_token_pattern()
+    samples = [*range(0x3000), 0x212A, 0x17F, 0x131, 0xFEFF, 0x10FFFF]
+    for code in samples:
+        ch = chr(code)
+        m = pattern.match(ch)
+        kind = m.lastgroup.lower().replace("newline", "blank") if m and m.end() == 1 else None
+        assert kind == _spec_class(ch), hex(code)
+        if kind == "word" or ch in "0123456789.-":  # continues a word
+            m = pattern.match("a" + ch)
+            assert (m.lastgroup, m.end()) == ("WORD", 2), hex(code)
