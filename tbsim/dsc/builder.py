@@ -16,7 +16,7 @@ from lark import Token, Tree
 from tbsim.errors import SourcePos, TbsimError, TbsimWarning
 
 from .directives import SINGLE_NUMBER, argument, describe_argument
-from .javanum import java_int, java_long, read_number
+from .javanum import NumberReading, java_int, java_long, read_number
 from .model import LinearObjectEntity, ObjectEntity, RobotEntity, Scene, Settings
 from .preprocessor import Preprocessed, string_value
 from .source import SourceText
@@ -24,14 +24,6 @@ from .values import decimal_colour, flag_is, hex_colour
 
 #: TeamBots' object array (and control-system array) holds 1000 entries (spec §2.8).
 MAX_ENTITIES = 1000
-
-_FLAG_FIELDS = {
-    "view_robot_trails": "view_robot_trails",
-    "view_robot_ids": "view_robot_ids",
-    "view_robot_state": "view_robot_state",
-    "view_object_info": "view_object_info",
-    "view_icons": "view_icons",
-}
 
 
 def describe_token(token: Token) -> str:
@@ -108,7 +100,7 @@ class SceneBuilder:
         return reading.value
 
     def _corruption_message(
-        self, text: str, reading: Any, directive: str, index: int, last: bool
+        self, text: str, reading: NumberReading, directive: str, index: int, last: bool
     ) -> str:
         if reading.stock_number is None:  # Infinity / NaN: a word to pass 2
             return (
@@ -288,7 +280,7 @@ class SceneBuilder:
         token = item.children[0]
         previous = self.previous
         directive = self._directive_of(previous)
-        if directive and token.type == "NUMBER" and (self.skip_extra_args):
+        if directive and token.type == "NUMBER" and self.skip_extra_args:
             self.last_number = read_number(token.value).value
             self.skipped.append(token)
             return
@@ -448,7 +440,7 @@ class SceneBuilder:
             self.set("graphics", False, item)
 
     def _view_flag(self, item: Tree) -> None:
-        name = _FLAG_FIELDS[str(item.data)]
+        name = str(item.data)  # the rule, and the Settings field, of a view_* directive
         directive = "view_robot_IDs" if name == "view_robot_ids" else name
         if self.flag(item.children[1], directive, "on"):
             self.set(name, True, item)
