@@ -19,3 +19,9 @@ def exact_math():
     jm.use("exact")
     yield
     jm.use(before)
+
+
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "slow: whole 12 001-step games (deselect with -m 'not slow')"
+    )
