@@ -28,6 +28,10 @@ def add_scene_options(p: argparse.ArgumentParser) -> None:
     mode.add_argument("--fast", dest="math", action="store_const", const="fast",
                       help="the platform's math library: faster, statistically equal games")
     p.add_argument("--strict", action="store_true", help="turn .dsc warnings into errors")
+    p.add_argument("--block-comments", action="store_true",
+                   help="treat /* ... */ as comments (TeamBots keeps their content live)")
+    p.add_argument("--skip-extra-args", action="store_true",
+                   help="skip extra numbers after a statement's last argument (containment fork files)")
 
 
 def parse_sets(items: list[str]) -> dict[str, str]:
@@ -43,7 +47,12 @@ def parse_sets(items: list[str]) -> dict[str, str]:
 def load_scene(args: argparse.Namespace) -> Any:
     from tbsim import dsc
 
-    scene = dsc.load(args.file, strict=getattr(args, "strict", False))
+    scene = dsc.load(
+        args.file,
+        strict=getattr(args, "strict", False),
+        block_comments=getattr(args, "block_comments", False),
+        skip_extra_args=getattr(args, "skip_extra_args", False),
+    )
     for w in scene.warnings:
         print(w.format(), file=sys.stderr)
     return scene
