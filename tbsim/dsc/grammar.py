@@ -7,6 +7,7 @@ the language are written down in exactly one place.
 
 from __future__ import annotations
 
+import os
 import re
 from functools import lru_cache
 from importlib import resources
@@ -61,16 +62,44 @@ def grammar_text() -> str:
     return resources.files(__package__).joinpath(GRAMMAR_NAME).read_text(encoding="utf-8")
 
 
+def _cache_file() -> str | bool:
+    """A private per-user file for lark's parser cache (building the tables costs ~50 ms a run).
+
+    Lark's cache is a pickle checked against a hash of the grammar and options; it is kept in the
+    user's own cache directory (mode 0700), never in a shared temporary directory. Set
+    ``TBSIM_NO_PARSER_CACHE=1`` to build the parser afresh every time.
+    """
+    if os.environ.get("TBSIM_NO_PARSER_CACHE"):
+        return False
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    directory = os.path.join(base, "tbsim")
+    try:
+        os.makedirs(directory, mode=0o700, exist_ok=True)
+        if not os.access(directory, os.W_OK) or os.stat(directory).st_uid != os.getuid():
+            return False
+    except OSError:
+        return False
+    import lark
+
+    return os.path.join(directory, f"dsc-parser-lark{lark.__version__}.cache")
+
+
 @lru_cache(maxsize=1)
 def statement_parser() -> Lark:
     """The pass-2 parser: LALR, contextual lexer (a keyword in a class-name slot is a word)."""
-    return Lark(
-        grammar_text(),
+    options = dict(
         parser="lalr",
         lexer="contextual",
         start=["start", "preprocessor_tokens"],
         maybe_placeholders=False,
     )
+    cache = _cache_file()
+    if cache:
+        try:
+            return Lark(grammar_text(), cache=cache, **options)
+        except OSError:
+            pass
+    return Lark(grammar_text(), **options)
 
 
 @lru_cache(maxsize=1)
