@@ -33,7 +33,10 @@ AUTOLOAD_ENV = "TBSIM_DISABLE_PLUGIN_AUTOLOAD"
 #: Modules registered before any third-party plugin, in this order.
 BUILTIN_PLUGINS = (
     "tbsim.soccer.builtins",
+    "tbsim.forage.builtins",
     "tbsim.controllers.stock",
+    "tbsim.controllers.forage.stock",
+    "tbsim.controllers.learning.plugin",
 )
 
 __all__ = [

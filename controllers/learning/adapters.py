@@ -1,0 +1,218 @@
+"""Adapters between the SocSmall sensors and the learning agents: observations and action sets.
+
+Each adapter turns what a robot's sensors report (egocentric vectors in field axes) into the
+paper's four state variables, clipped to the tile coder's ranges (spec ``learning.md`` §1.3,
+§1.4, §6.3), and owns the action set in physical units. Angles use :mod:`tbsim.jmath`, so exact
+mode stays reproducible across platforms.
+
+Shooting (all from the ball, field frame, angles from the attacking direction):
+
+====  =======================  =====  =======================
+#     variable                 tiles  range
+====  =======================  =====  =======================
+1     distance ball → goal     8      [0, 1.5] m
+2     distance ball → goalie   8      [0, 1.5] m
+3     angle ball → goal        10     [−π/2, π/2]
+4     angle ball → goalie      10     [−π/2, π/2]
+====  =======================  =====  =======================
+
+Actions: 19 kick directions, offsets (−27 + 3k)° from the direction ball → goal centre.
+
+Interception:
+
+====  =======================  =====  ===========================================
+#     variable                 tiles  range
+====  =======================  =====  ===========================================
+1     distance ball → player   8      [0, 3.2] m
+2     angle ball → player      8      [−π, π), wrapped
+3     ball speed               10     [0, 0.6] m/s (one-step difference)
+4     ball heading             10     [−π, π), wrapped (last heading kept at rest)
+====  =======================  =====  ===========================================
+
+Actions: 11 headings, bearing(player → ball) + (−75 + 15k)°, at full speed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from math import pi, radians, sqrt
+
+from tbsim import jmath as jm
+from tbsim.errors import TbsimError
+from tbsim.learning import GridTileCoder
+
+__all__ = [
+    "StateSpace",
+    "SHOOTING_SPACE",
+    "INTERCEPTION_SPACE",
+    "SHOOTING_ACTIONS_DEG",
+    "INTERCEPTION_ACTIONS_DEG",
+    "ShootingAdapter",
+    "InterceptionAdapter",
+    "shooting_observation",
+    "interception_observation",
+    "wrap_pi",
+]
+
+PI2 = 2.0 * pi
+
+
+@dataclass(frozen=True)
+class StateSpace:
+    """The tile-coded state: names, bounds, tiles per dimension and wrap flags."""
+
+    names: tuple[str, ...]
+    lows: tuple[float, ...]
+    highs: tuple[float, ...]
+    tiles: tuple[int, ...]
+    wrap: tuple[bool, ...]
+
+    def coder(self, tilings: int, offsets: str, seed: int) -> GridTileCoder:
+        return GridTileCoder(self.lows, self.highs, self.tiles, tilings, wrap=self.wrap,
+                             offsets=offsets, seed=seed)
+
+
+SHOOTING_SPACE = StateSpace(
+    ("distance_ball_goal", "distance_ball_goalie", "angle_ball_goal", "angle_ball_goalie"),
+    (0.0, 0.0, -pi / 2, -pi / 2),
+    (1.5, 1.5, pi / 2, pi / 2),
+    (8, 8, 10, 10),
+    (False, False, False, False),
+)
+
+INTERCEPTION_SPACE = StateSpace(
+    ("distance_ball_player", "angle_ball_player", "ball_speed", "ball_heading"),
+    (0.0, -pi, 0.0, -pi),
+    (3.2, pi, 0.6, pi),
+    (8, 8, 10, 10),
+    (False, True, False, True),
+)
+
+SHOOTING_ACTIONS_DEG = tuple(float(-27 + 3 * k) for k in range(19))
+INTERCEPTION_ACTIONS_DEG = tuple(float(-75 + 15 * k) for k in range(11))
+
+
+def wrap_pi(a: float) -> float:
+    """An angle in [−π, π)."""
+    while a >= pi:
+        a -= PI2
+    while a < -pi:
+        a += PI2
+    return a
+
+
+def _clip(v: float, lo: float, hi: float) -> float:
+    return lo if v < lo else hi if v > hi else v
+
+
+def shooting_observation(ball_goal: tuple[float, float], ball_goalie: tuple[float, float],
+                         sign: float) -> list[float]:
+    """The four shooting variables from the vectors ball → goal centre and ball → goalie centre
+    (field axes); ``sign`` is +1 when attacking the East goal (angles are measured from there)."""
+    gx, gy = ball_goal
+    kx, ky = ball_goalie
+    half = pi / 2
+    return [
+        _clip(sqrt(gx * gx + gy * gy), 0.0, 1.5),
+        _clip(sqrt(kx * kx + ky * ky), 0.0, 1.5),
+        _clip(jm.atan2(sign * gy, sign * gx), -half, half),
+        _clip(jm.atan2(sign * ky, sign * kx), -half, half),
+    ]
+
+
+def interception_observation(ball_player: tuple[float, float], ball_motion: tuple[float, float],
+                             dt: float, last_heading: float) -> tuple[list[float], float]:
+    """The four interception variables from the vector ball → player and the ball's displacement
+    over the last step (``dt`` seconds); returns them and the heading to keep for a ball at rest."""
+    px, py = ball_player
+    mx, my = ball_motion
+    moved = sqrt(mx * mx + my * my)
+    heading = wrap_pi(jm.atan2(my, mx)) if moved > 0.0 else last_heading
+    return [
+        _clip(sqrt(px * px + py * py), 0.0, 3.2),
+        wrap_pi(jm.atan2(py, px)),
+        _clip(moved / dt, 0.0, 0.6),
+        heading,
+    ], heading
+
+
+class ShootingAdapter:
+    """Observations of the shooter's robot.
+
+    It reads what the SocSmall sensors report, computed straight from the simulator's state:
+    ``get_ball()`` and ``get_opponents_goal()`` are ``target − position`` whose x, y components
+    are exactly these differences (the sensors also build polar forms, which cost three atan2
+    calls each and are not needed). The goalie is the opponent robot nearest the attacked goal,
+    taken at its centre (``get_opponents()`` reports the nearest surface point).
+    """
+
+    space = SHOOTING_SPACE
+    actions_deg = SHOOTING_ACTIONS_DEG
+
+    def __init__(self, robot) -> None:  # type: ignore[no-untyped-def]
+        self.robot = robot
+        self.sign = 1.0 if robot.goal_x > 0 else -1.0
+        self.offsets_rad = [radians(d) for d in self.actions_deg]
+        opponents = [o for o in robot.world.robots if o.vision_class != robot.vision_class]
+        if not opponents:
+            raise TbsimError("the learning shooter has no goalie: no robot of the other team")
+        gx = robot.goal_x
+        self.goalie = min(opponents, key=lambda o: (o.x - gx) ** 2 + o.y ** 2)
+        self.ball = robot.world.ball
+
+    def vectors(self) -> tuple[tuple[float, float], tuple[float, float], tuple[float, float]]:
+        """(robot → ball, ball → goal centre, ball → goalie centre), field axes."""
+        r = self.robot
+        b = self.ball
+        k = self.goalie
+        bx = b.x
+        by = b.y
+        return (bx - r.x, by - r.y), (r.goal_x - bx, 0.0 - by), (k.x - bx, k.y - by)
+
+    def observe(self) -> tuple[list[float], float]:
+        """The observation and the bearing ball → goal centre (field frame, radians)."""
+        _, bg, bk = self.vectors()
+        return shooting_observation(bg, bk, self.sign), jm.atan2(bg[1], bg[0])
+
+
+class InterceptionAdapter:
+    """Observations of the interceptor's robot; keeps the one-step ball-position history.
+
+    Positions are read as the sensors report them (``get_position()`` and ``get_ball()``'s
+    x, y components), straight from the simulator's state.
+    """
+
+    space = INTERCEPTION_SPACE
+    actions_deg = INTERCEPTION_ACTIONS_DEG
+
+    def __init__(self, robot) -> None:  # type: ignore[no-untyped-def]
+        self.robot = robot
+        self.ball = robot.world.ball
+        self.offsets_rad = [radians(d) for d in self.actions_deg]
+        self.reset()
+
+    def reset(self) -> None:
+        """New episode: no position history, heading 0."""
+        self._prev: tuple[float, float] | None = None
+        self._heading = 0.0
+
+    def remember(self) -> None:
+        """Record the ball position (the warm-up step before an episode's first observation)."""
+        b = self.ball
+        self._prev = (b.x, b.y)
+
+    def observe(self, dt: float, advance: bool = True) -> tuple[list[float], float]:
+        """The observation and the bearing player → ball; ``advance`` moves the history on."""
+        b = self.ball
+        r = self.robot
+        bx = b.x
+        by = b.y
+        rbx = bx - r.x
+        rby = by - r.y
+        prev = self._prev if self._prev is not None else (bx, by)
+        obs, heading = interception_observation((-rbx, -rby), (bx - prev[0], by - prev[1]), dt,
+                                                self._heading)
+        if advance:
+            self._prev = (bx, by)
+            self._heading = heading
+        return obs, jm.atan2(rby, rbx)
