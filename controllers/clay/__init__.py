@@ -60,3 +60,33 @@ __all__ = [
     "va_Opponents_r",
     "va_Teammates_r",
 ]
+
+# The forage teams' nodes (forage spec §4).
+from tbsim.controllers.clay.forage import (  # noqa: E402
+    b_Close_vv,
+    b_Equal_i,
+    b_NonNegative_s,
+    b_NonZero_v,
+    b_Not_s,
+    b_Persist_s,
+    b_WatchDog_s,
+    d_Select_i,
+    i_FSA_ba,
+    i_InGripper_r,
+    v_Closest_va,
+    v_FixedPoint_,
+    v_GlobalPosition_r,
+    v_GlobalToEgo_rv,
+    v_Noise_,
+    v_Swirl_vav,
+    va_Add_vav,
+    va_FilterOutClose_vva,
+    va_Merge_vava,
+    va_Obstacles_r,
+    va_PersistBlend_va,
+    va_Subtract_vav,
+    va_VisualObjects_r,
+)
+from tbsim.controllers.clay.forage import __all__ as _forage_all  # noqa: E402
+
+__all__ += _forage_all

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import traceback
 from collections.abc import Mapping
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from tbsim.errors import SourcePos, TbsimError
@@ -96,11 +97,7 @@ def build_world(
             robot.init(e.x, e.y, e.theta, 0.0, e.fg, e.bg, e.vision_class, ident, seed)
             seed += 1
             robot.dictionary = world.dictionary
-            cfactory = registry.resolve(
-                "control", e.control_class, e.control_pos, _source_line(scene, e.control_pos)
-            )
-            controller = cfactory()
-            _check_controller(controller, robot, e, scene)
+            controller = _make_controller(registry, robot, e, scene)
             controller.robot = robot
             controller.abstract_robot = robot
             controller.seed = seed
@@ -167,6 +164,49 @@ def build_world(
     return world, seed
 
 
+def _accepts(control: object, robot: object) -> bool:
+    """Whether a control system (class or instance) is written for this robot's type.
+
+    A control system names one robot interface (``robot_kind``, None = any); a robot lists the
+    interfaces it implements (``robot_kinds``, default just its ``robot_kind``).
+    """
+    wanted = getattr(control, "robot_kind", None)
+    if wanted is None:
+        return True
+    have = getattr(robot, "robot_kinds", None) or (getattr(robot, "robot_kind", None),)
+    return wanted in have
+
+
+def _make_controller(registry: Registry, robot: object, e: "RobotEntity", scene: "Scene") -> Any:
+    """Resolve and create a robot line's control system, the way Java's class path found it.
+
+    TeamBots ran from a domain's directory, whose classes made up the default package, so a bare
+    name is first looked up as ``<directory of the .dsc>.<name>`` (``ForageAAAI97.forage``). If
+    the class found is for another robot type, a class of the same bare name that some domain
+    registered (``Walls.SchemaDemo``) and that fits the robot is used instead.
+    """
+    name = e.control_class
+    bare = "." not in name
+    factory = None
+    if bare:
+        domain = Path(scene.path).parent.name
+        qualified = f"{domain}.{name}"
+        if domain.isidentifier() and qualified in registry.names("control"):
+            factory = registry.lookup("control", qualified)
+    if factory is None:
+        factory = registry.resolve("control", name, e.control_pos, _source_line(scene, e.control_pos))
+    if bare and not _accepts(factory, robot):
+        for other in registry.names("control"):
+            if other.rsplit(".", 1)[-1] == name and "." in other:
+                candidate = registry.lookup("control", other)
+                if candidate is not None and _accepts(candidate, robot):
+                    factory = candidate
+                    break
+    controller = factory()
+    _check_controller(controller, robot, e, scene)
+    return controller
+
+
 def _check_controller(controller: object, robot: object, e: "RobotEntity", scene: "Scene") -> None:
     if not isinstance(controller, ControlSystem):
         raise TbsimError(
@@ -176,7 +216,7 @@ def _check_controller(controller: object, robot: object, e: "RobotEntity", scene
         )
     wanted = getattr(controller, "robot_kind", None)
     have = getattr(robot, "robot_kind", None)
-    if wanted is not None and wanted != have:
+    if not _accepts(controller, robot):
         raise TbsimError(
             f"class conflict for '{e.control_class}': it is a control system for {wanted} robots, "
             f"but {e.robot_class} is a {have} robot",

@@ -30,6 +30,10 @@ class SimulatedObject:
     is_pushable = False
     is_pickupable = False
     is_robot = False
+    #: True for ground strips (TeamBots' ``SimulatedTerrainObject``): robots standing on one
+    #: (closest-point length 0) drive at speed × ``traversability`` in their next step
+    is_terrain = False
+    traversability = 1.0
     #: True when the closest point is "towards the centre, length max(0, dist − radius)", so
     #: physics loops may compute it inline from ``x``, ``y``, ``radius``
     circular = False
@@ -75,9 +79,14 @@ class SimulatedObject:
         return self.closest_point(fx, fy).r
 
     def get_center(self, fx: float, fy: float) -> Vec2:
+        """Vector from (fx, fy) to the centre (what vision and grippers measure)."""
         v = Vec2(self.x, self.y)
         v.sub(Vec2(fx, fy))
         return v
+
+    def center_dist(self, fx: float, fy: float) -> float:
+        """Length of :meth:`get_center` (same bits); objects override it to skip building vectors."""
+        return self.get_center(fx, fy).r
 
     def get_position(self) -> Vec2:
         return Vec2(self.x, self.y)

@@ -1,0 +1,30 @@
+"""The forage control systems, registered as a tbsim plugin.
+
+TeamBots ran each domain from its own directory, whose classes formed the default package, so two
+domains can both have a class ``forage`` (or ``SchemaDemo``). tbsim registers them qualified by
+the domain directory (``Forage.forage``, ``ForageAAAI97.forage``, ``Walls.SchemaDemo``); the
+loader resolves a bare name first in the scene file's directory's domain, and falls back to a
+same-named domain class that fits the robot (see :mod:`tbsim.kernel.loader`). ``forage`` alone is
+the Forage domain's team.
+"""
+
+from __future__ import annotations
+
+from tbsim.controllers.forage.aaai97 import ForageAAAI97
+from tbsim.controllers.forage.forage import Forage
+from tbsim.controllers.forage.walls import WallsSchemaDemo
+from tbsim.plugins import hookimpl
+
+#: registered name → (control-system class, aliases)
+FORAGE_TEAMS = {
+    "Forage.forage": (Forage, ("forage",)),
+    "ForageAAAI97.forage": (ForageAAAI97, ()),
+    "Walls.SchemaDemo": (WallsSchemaDemo, ()),
+}
+
+
+@hookimpl
+def tbsim_register(register):  # type: ignore[no-untyped-def]
+    """Register the forage teams as ``control`` factories."""
+    for name, (cls, aliases) in FORAGE_TEAMS.items():
+        register("control", name, cls, aliases=aliases)

@@ -1,0 +1,74 @@
+"""Built-in plugin: the forage robots, the forage objects, walls and terrain, and the bare N150
+control-system base classes (legal in a .dsc; they drive nothing).
+
+Registered under their fully qualified Java names with the bare class names as aliases, exactly as
+a third-party plugin registers its classes.
+"""
+
+from __future__ import annotations
+
+from tbsim.forage.control import ControlSystemMFN150, ControlSystemSN150
+from tbsim.forage.robot import MultiForageN150Sim, SimpleN150Sim
+from tbsim.objects.attractor import (
+    AttractorFlagSim,
+    AttractorHurtPersonSim,
+    AttractorPermSim,
+    AttractorPersonSim,
+    AttractorSim,
+)
+from tbsim.objects.bin import BinSim
+from tbsim.objects.linear import LinearObstacleSim, LineSim
+from tbsim.objects.polygon import PolygonObstacleSim
+from tbsim.objects.squiggle import SquiggleBallSim
+from tbsim.objects.terrain import (
+    HighwaySim,
+    ImpassableTerrainSim,
+    RoadSim,
+    SlowTerrainSim,
+    TerrainSim,
+)
+from tbsim.plugins import hookimpl
+
+OBJECTS = (
+    AttractorSim,
+    AttractorPermSim,
+    AttractorFlagSim,
+    AttractorPersonSim,
+    AttractorHurtPersonSim,
+    BinSim,
+    SquiggleBallSim,
+    PolygonObstacleSim,
+    LinearObstacleSim,
+    LineSim,
+    TerrainSim,
+    RoadSim,
+    HighwaySim,
+    SlowTerrainSim,
+    ImpassableTerrainSim,
+)
+ROBOTS = (SimpleN150Sim, MultiForageN150Sim)
+
+
+class IdleMFN150(ControlSystemMFN150):
+    """The bare ``ControlSystemMFN150``: every step returns OK and commands nothing."""
+
+
+class IdleSN150(ControlSystemSN150):
+    """The bare ``ControlSystemSN150``."""
+
+
+def _short(name: str) -> str:
+    return name.rsplit(".", 1)[-1]
+
+
+@hookimpl
+def tbsim_register(register):  # type: ignore[no-untyped-def]
+    for cls in OBJECTS:
+        register("object", cls.java_name, cls, aliases=(_short(cls.java_name),))
+    for cls in ROBOTS:
+        register("robot", cls.java_name, cls, aliases=(_short(cls.java_name),))
+    for name, cls in (
+        ("EDU.gatech.cc.is.abstractrobot.ControlSystemMFN150", IdleMFN150),
+        ("EDU.gatech.cc.is.abstractrobot.ControlSystemSN150", IdleSN150),
+    ):
+        register("control", name, cls, aliases=(_short(name),))

@@ -1,0 +1,212 @@
+"""The sensor side of the N150 robots' API (forage spec §1.3, §1.5): what a control system reads.
+
+Caching rule: a cache refreshes when ``ts > last_ts`` or ``ts == -1``; ``last_ts`` advances only
+for ``ts != -1``. Obstacles, vision and kin start with ``last_ts`` 0, so they are **empty at
+ts = 0**; the gripper sensor starts at −1, so it is current at ts = 0. Vision also refreshes when
+the channel differs from the last call's (initially 0).
+
+* obstacles: the closest-point vector of every obstacle but itself, in file order, kept when
+  shorter than the obstacle range (1.0 m by default); returned as fresh ``Vec2(x, y)`` copies;
+* vision, per channel (vision class): the egocentric centre vectors of the objects of that class,
+  in file order, kept when strictly closer than 1.4 m and strictly within ±50° of the **turret**
+  heading; fresh copies; no noise (``vision_noise`` has no effect on this robot), no occlusion;
+* gripper: the class of the held object, else of the first object of class ≥ 0 (pickupable or
+  not: bins count) whose centre is within 0.06 m of the gripper point, else −1;
+* kin: the closest-point vectors of the robots with the same (teammates) / another (opponents)
+  vision class within 4.0 m; the cached list itself is returned.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from tbsim import jmath as jm
+from tbsim.geometry.units import PI2, best_turn_rad
+from tbsim.geometry.vec2 import Vec2
+
+if TYPE_CHECKING:
+    from tbsim.kernel.world import World
+
+RADIUS = 0.247
+VISION_RANGE = 1.4
+VISION_FOV_DEG = 100
+#: half of 2π·100/360
+VISION_HALF_FOV = 0.8726646259971648
+GRIPPER_CAPTURE_RADIUS = 0.06
+OBSTACLE_RANGE = 1.0
+KIN_RANGE = 4.0
+
+
+class N150Sensors:
+    """Mixin of :class:`tbsim.forage.robot.SimpleN150Sim`: sensors and their caches."""
+
+    x: float
+    y: float
+    turret: float
+    id: int
+    vision_class: int
+    in_gripper: Any
+
+    def _init_sensors(self) -> None:
+        self.obstacle_range = OBSTACLE_RANGE
+        self.kin_range = KIN_RANGE
+        self._obst_last = 0
+        self._obst: list[Vec2] = []
+        self._vis_last = 0
+        self._vis_channel = 0
+        self._vis: list[Vec2] = []
+        self._grip_last = -1
+        self._grip_class = -1
+        self._mates_last = 0
+        self._mates: list[Vec2] = []
+        self._opps_last = 0
+        self._opps: list[Vec2] = []
+        # what the world holds, from bind(): empty until then (Init() sees an empty world)
+        self._others: list[Any] = []
+        self._obstacles: list[Any] = []
+        self._mate_robots: list[Any] = []
+        self._opp_robots: list[Any] = []
+        self._player_number = 0
+
+    def _bind_sensors(self, world: "World") -> None:
+        objs = [o for o in world.objects if o is not self]
+        self._others = objs
+        self._obstacles = [o for o in objs if o.is_obstacle]
+        robots = [o for o in objs if o.is_robot]
+        vc = self.vision_class
+        self._mate_robots = [r for r in robots if r.vision_class == vc]
+        self._opp_robots = [r for r in robots if r.vision_class != vc]
+        self._player_number = self.id % (len(self._mate_robots) + 1)
+
+    # -- time, identity, position ----------------------------------------------------------
+    def get_time(self) -> int:
+        """The robot's own clock in ms (0 during the first control phase)."""
+        return self.time  # type: ignore[attr-defined,no-any-return]
+
+    def get_id(self, t: int = -1) -> int:
+        """The load id (index in the world, file order)."""
+        return self.id
+
+    def set_id(self, id: int) -> None:
+        self.id = id
+
+    def get_player_number(self, t: int = -1) -> int:
+        """``id mod (number of teammates + 1)``."""
+        return self._player_number
+
+    def get_dictionary(self):  # type: ignore[no-untyped-def]
+        """The scene's shared ``dictionary`` table."""
+        return self.dictionary  # type: ignore[attr-defined]
+
+    def get_position(self, t: int = -1) -> Vec2:
+        """Absolute position, a new vector (never cached)."""
+        return Vec2(self.x, self.y)
+
+    def get_steer_heading(self, t: int = -1) -> float:
+        """The body heading, in [0, 2π] (not flipped when driving in reverse)."""
+        return self.st  # type: ignore[attr-defined,no-any-return]
+
+    def get_turret_heading(self, t: int = -1) -> float:
+        """The turret heading (the raw .dsc theta until the first step, then in [0, 2π))."""
+        return self.turret
+
+    def gripper_point(self) -> tuple[float, float]:
+        """position + Vec2 of length 0.247 at the turret angle (computed at call time)."""
+        t = self.turret
+        while t > PI2:
+            t -= PI2
+        while t < 0:
+            t += PI2
+        return RADIUS * jm.cos(t) + self.x, RADIUS * jm.sin(t) + self.y
+
+    # -- obstacles ---------------------------------------------------------------------------
+    def get_obstacles(self, t: int) -> list[Vec2]:
+        """Closest-point vectors of every obstacle in range (robots, discs, walls, polygons)."""
+        if t > self._obst_last or t == -1:
+            px = self.x
+            py = self.y
+            rng = self.obstacle_range
+            self._obst = [
+                o.closest_point(px, py) for o in self._obstacles if o.closest_dist(px, py) < rng
+            ]
+            if t != -1:
+                self._obst_last = t
+        return [Vec2(c.x, c.y) for c in self._obst]
+
+    def set_obstacle_max_range(self, r: float) -> None:
+        """Range (m) of :meth:`get_obstacles` (default 1.0)."""
+        self.obstacle_range = r
+
+    # -- vision ------------------------------------------------------------------------------
+    def get_visual_objects(self, t: int, channel: int) -> list[Vec2]:
+        """Egocentric centre vectors of the objects of vision class ``channel`` in view."""
+        if t > self._vis_last or channel != self._vis_channel or t == -1:
+            self._vis_channel = channel
+            if t != -1:
+                self._vis_last = t
+            px = self.x
+            py = self.y
+            turret = self.turret
+            seen = []
+            for o in self._others:
+                if o.vision_class == channel and o.center_dist(px, py) < VISION_RANGE:
+                    v = o.get_center(px, py)
+                    if abs(best_turn_rad(turret, v.t)) < VISION_HALF_FOV:
+                        seen.append(v)
+            self._vis = seen
+        return [Vec2(v.x, v.y) for v in self._vis]
+
+    def set_vision_noise(self, mean: float, stddev: float, seed: int) -> None:
+        """Empty in TeamBots: vision noise has no effect on N150 robots."""
+
+    def get_visual_sizes(self, t: int, channel: int) -> list[float]:
+        return []
+
+    def get_visual_axes(self, t: int, channel: int) -> list[float]:
+        return []
+
+    # -- gripper sensor ----------------------------------------------------------------------
+    def get_object_in_gripper(self, t: int) -> int:
+        """Vision class of what is in (or at) the gripper, or −1."""
+        if t > self._grip_last or t == -1:
+            if t != -1:
+                self._grip_last = t
+            held = self.in_gripper
+            if held is not None:
+                found = held.vision_class
+            else:
+                found = -1
+                gx, gy = self.gripper_point()
+                for o in self._others:
+                    if o.vision_class >= 0 and o.center_dist(gx, gy) < GRIPPER_CAPTURE_RADIUS:
+                        found = o.vision_class
+                        break
+            self._grip_class = found
+        return self._grip_class
+
+    # -- kin -----------------------------------------------------------------------------------
+    def _kin(self, robots: list[Any]) -> list[Vec2]:
+        px = self.x
+        py = self.y
+        rng = self.kin_range
+        return [r.closest_point(px, py) for r in robots if r.closest_dist(px, py) < rng]
+
+    def get_teammates(self, t: int) -> list[Vec2]:
+        """Closest-point vectors of the teammates in range (the cached list itself)."""
+        if t > self._mates_last or t == -1:
+            self._mates = self._kin(self._mate_robots)
+            if t != -1:
+                self._mates_last = t
+        return self._mates
+
+    def get_opponents(self, t: int) -> list[Vec2]:
+        """Closest-point vectors of the other robots in range (the cached list itself)."""
+        if t > self._opps_last or t == -1:
+            self._opps = self._kin(self._opp_robots)
+            if t != -1:
+                self._opps_last = t
+        return self._opps
+
+    def set_kin_max_range(self, r: float) -> None:
+        """Range (m) of teammates / opponents (default 4.0)."""
+        self.kin_range = r
