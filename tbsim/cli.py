@@ -21,6 +21,7 @@ COMMANDS = (
     "run",
     "snapshot",
     "plugins",
+    "view",
     "batch",
     "tournament",
 )

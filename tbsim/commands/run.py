@@ -8,6 +8,7 @@ import os
 import sys
 
 from tbsim.commands._common import add_scene_options, make_kernel
+from tbsim.errors import TbsimError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -17,11 +18,41 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print exactly one JSON object")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.add_argument("--frames", metavar="DIR", help="write an SVG frame every --every steps into DIR")
-    p.add_argument("--every", type=int, default=1, metavar="K", help="frame interval in steps")
+    p.add_argument("--every", type=int, default=1, metavar="K",
+                   help="frame interval in steps (for --frames and --record)")
+    p.add_argument("--record", metavar="OUT.gif|OUT.mp4",
+                   help="record the run as an animated GIF (needs Pillow) or MP4 (needs imageio-ffmpeg)")
+    p.add_argument("--fps", type=float, metavar="F",
+                   help="frames per second of the recording (default: real time)")
+    p.add_argument("--gui", action="store_true", help="watch the run in the viewer window")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.every < 1:
+        raise TbsimError(f"--every {args.every}: the frame interval must be at least 1 step")
+    if sum(bool(x) for x in (args.frames, args.record, args.gui)) > 1:
+        raise TbsimError("choose one of --frames, --record and --gui")
+    if args.fps is not None and not args.record:
+        raise TbsimError("--fps applies to --record only")
+    if args.gui:
+        from tbsim.commands.view import watch
+
+        result = watch(args, autostart=True)
+        if result is None:  # the window was closed before the run ended
+            return 0
+    elif args.record:
+        from tbsim.render.record import Recorder
+
+        kernel = make_kernel(args)
+        result = Recorder(kernel, args.record, fps=args.fps, every=args.every).run()
+    else:
+        result = _run_headless(args)
+    _print_result(args, result)
+    return 0
+
+
+def _run_headless(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     kernel = make_kernel(args)
     if args.frames:
         from tbsim.render.frames import FrameWriter
@@ -31,6 +62,10 @@ def run(args: argparse.Namespace) -> int:
         result = writer.run()
     else:
         result = kernel.run()
+    return result
+
+
+def _print_result(args: argparse.Namespace, result) -> None:  # type: ignore[no-untyped-def]
     if args.json:
         json.dump(result.to_json_dict(), sys.stdout)
         sys.stdout.write("\n")
@@ -47,4 +82,3 @@ def run(args: argparse.Namespace) -> int:
                 )
             else:
                 print(f"trial {trial.trial + 1}: {trial.steps} steps, {trial.sim_time_ms} ms simulated")
-    return 0

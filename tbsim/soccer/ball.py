@@ -252,7 +252,9 @@ class GolfBallSim(SimulatedObject):
 
     # -- drawing ---------------------------------------------------------------------------
     def draw(self, canvas) -> None:  # type: ignore[no-untyped-def]
-        canvas.circle(self.x, self.y, self.radius, self.fg, self.bg)
+        """The ball in its first colour, and the score line in white above the field's top-left."""
+        canvas.circle(self.x, self.y, self.radius, self.fg, None)
+        canvas.text(-1.39, 0.7825 + 3 * canvas.scale, self.state_text(), 0xFFFFFF, 12.0)
 
     def state_text(self) -> str:
         return f"score: {self.west_score}:{self.east_score} shot: {int(self.shotclock)}"

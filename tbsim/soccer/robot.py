@@ -318,10 +318,19 @@ class SocSmallSim(SocSmallSensors, SimulatedObject):
         return 0.0 if d < RADIUS else d - RADIUS
 
     def draw(self, canvas) -> None:  # type: ignore[no-untyped-def]
-        canvas.circle(self.x, self.y, RADIUS, self.fg, self.bg)
-        st = self.st
-        canvas.line(self.x, self.y, self.x + RADIUS * jm.cos(st), self.y + RADIUS * jm.sin(st),
-                    self.bg, 2.0)
+        """TeamBots' look: a disc in quarters, the quarter starting at the heading and its opposite
+        in the first colour, the other two in the second, and a black line along the heading."""
+        from math import cos, sin, pi
+
+        from tbsim.render.scene import wedge_points
+
+        x, y, st = self.x, self.y, self.st
+        half_pi = 0.5 * pi
+        for k in range(4):
+            a = st + k * half_pi
+            colour = self.fg if k % 2 == 0 else self.bg
+            canvas.polygon(wedge_points(x, y, RADIUS, a, a + half_pi, 6), colour, None)
+        canvas.line(x, y, x + RADIUS * cos(st), y + RADIUS * sin(st), 0x000000, 1.0)
 
     def state_text(self) -> str:
         return self.display_string
