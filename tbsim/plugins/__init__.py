@@ -36,6 +36,7 @@ BUILTIN_PLUGINS = (
     "tbsim.forage.builtins",
     "tbsim.controllers.stock",
     "tbsim.controllers.forage.stock",
+    "tbsim.controllers.learning.plugin",
 )
 
 __all__ = [
