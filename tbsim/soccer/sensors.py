@@ -87,26 +87,31 @@ class SocSmallSensors:
         """Current heading (radians); [0, 2π] normally, an atan2 value right after a goal."""
         return self.st
 
+    def _towards(self, tx: float, ty: float) -> Vec2:
+        """``Vec2(tx, ty).sub(Vec2(position))`` with one atan2 instead of three, same bits."""
+        x = tx - self.x
+        y = ty - self.y
+        v = Vec2.__new__(Vec2)
+        v.x = x
+        v.y = y
+        r = v.r = sqrt(x * x + y * y)
+        v.t = jm.atan2(y, x) if r > 0 else jm.atan2(ty, tx)
+        return v
+
     def get_ball(self, t: int = -1) -> Vec2:
         """Vector from this robot to the ball's centre (fresh, never cached)."""
         ball = self.ball
         if ball is None:
             return Vec2()
-        v = Vec2(ball.x, ball.y)
-        v.sub(Vec2(self.x, self.y))
-        return v
+        return self._towards(ball.x, ball.y)
 
     def get_our_goal(self, t: int = -1) -> Vec2:
         """Vector to the centre of the goal this robot defends (negative x means West)."""
-        v = Vec2(self.our_goal_x, 0.0)
-        v.sub(Vec2(self.x, self.y))
-        return v
+        return self._towards(self.our_goal_x, 0.0)
 
     def get_opponents_goal(self, t: int = -1) -> Vec2:
         """Vector to the centre of the goal this robot attacks."""
-        v = Vec2(self.goal_x, 0.0)
-        v.sub(Vec2(self.x, self.y))
-        return v
+        return self._towards(self.goal_x, 0.0)
 
     # -- kin ---------------------------------------------------------------------------------
     def _surface_vectors(self, robots: list) -> list[Vec2]:
@@ -201,9 +206,11 @@ class SocSmallSensors:
         ball = self.ball
         if ball is None:
             return False
-        k = Vec2(self.sx, self.sy)
-        k.setr(RADIUS)
-        k.add(Vec2(self.x, self.y))
-        tmp = Vec2(ball.x, ball.y)
-        tmp.sub(k)
-        return tmp.r <= KICKER_SPOT_RADIUS
+        # k = Vec2(steer.x, steer.y).setr(RADIUS) + position; |ball − k| <= 0.02. Only lengths
+        # and k's own angle are read, so the other angles are not computed.
+        kt = jm.atan2(self.sy, self.sx)
+        ky = RADIUS * jm.sin(kt)
+        kx = RADIUS * jm.cos(kt)
+        dx = ball.x - (kx + self.x)
+        dy = ball.y - (ky + self.y)
+        return sqrt(dx * dx + dy * dy) <= KICKER_SPOT_RADIUS
