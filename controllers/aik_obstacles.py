@@ -155,9 +155,22 @@ def free_direction(
         if pr < NEAR or (pr < rng and pr < near_r):
             p = q.clone()
             p.setr(pr)
-            _consider(obstacles, goal, gx, gy, gr, rng, near_r, p)
+            if pr < NEAR:
+                list_add(obstacles, new_obstacle(goal, p))
+            else:
+                dx = gx - p.x
+                dy = gy - p.y
+                if sqrt(dx * dx + dy * dy) < gr:
+                    list_add(obstacles, new_obstacle(goal, p))
     for p in mates:
-        _consider(obstacles, goal, gx, gy, gr, rng, near_r, p)
+        pr = p.r
+        if pr < NEAR:
+            list_add(obstacles, new_obstacle(goal, p))
+        elif pr < rng and pr < near_r:
+            dx = gx - p.x
+            dy = gy - p.y
+            if sqrt(dx * dx + dy * dy) < gr:
+                list_add(obstacles, new_obstacle(goal, p))
     heading = goal.t
     if obstacles:
         first = obstacles[0]
@@ -169,27 +182,6 @@ def free_direction(
             else:
                 heading = first.right
     return heading, obstacles
-
-
-def _consider(
-    obstacles: list[Obstacle],
-    goal: Vec2,
-    gx: float,
-    gy: float,
-    gr: float,
-    rng: float,
-    near_r: float,
-    p: Vec2,
-) -> None:
-    """Add the obstacle of centre vector ``p`` if it is in the way."""
-    pr = p.r
-    if pr < NEAR:
-        list_add(obstacles, new_obstacle(goal, p))
-    elif pr < rng and pr < near_r:
-        dx = gx - p.x
-        dy = gy - p.y
-        if sqrt(dx * dx + dy * dy) < gr:
-            list_add(obstacles, new_obstacle(goal, p))
 
 
 def obstacle_list_text(obstacles: list[Obstacle]) -> str:

@@ -82,16 +82,21 @@ class AIKHomoG(ControlSystem):
         return x1 < x2 if self.side < 0 else x2 < x1
 
     def _is_handler(self, ball: Vec2, mates: list[Vec2]) -> bool:
-        """No teammate is behind the ball and near it, nor (for a far ball) clearly nearer to it."""
-        behind = self._behind
+        """No teammate is behind the ball and near it, nor (for a far ball) clearly nearer to it.
+
+        "Behind" means nearer our own goal: smaller x for West (side −1), larger for East.
+        """
+        west = self.side < 0
         bx = ball.x
         by = ball.y
         br = ball.r
+        ball_back = bx < 0.0 if west else 0.0 < bx  # the ball is in our half
         for m in mates:
-            dx = bx - m.x
+            mx = m.x
+            dx = bx - mx
             dy = by - m.y
             dr = sqrt(dx * dx + dy * dy)
-            if behind(m.x, bx) and behind(bx, 0.0) and dr < RANGE:
+            if (mx < bx if west else bx < mx) and ball_back and dr < RANGE:
                 return False
             if br >= RANGE and dr + MARGIN < br:
                 return False
@@ -172,8 +177,13 @@ class AIKHomoG(ControlSystem):
         ts = robot.get_time()
         ball = robot.get_ball(ts)
         mates = robot.get_teammates(ts)
-        for m in mates:  # fresh copies: make them centre vectors in place
-            m.setr(m.r + RADIUS)
+        sin = jm.sin
+        cos = jm.cos
+        for m in mates:  # fresh copies: make them centre vectors in place (m.setr(m.r + 0.06))
+            r = m.r = m.r + RADIUS
+            t = m.t
+            m.y = r * sin(t)
+            m.x = r * cos(t)
 
         if not self._is_handler(ball, mates):
             fx, fy = self._force(ts, ball, mates)

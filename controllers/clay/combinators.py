@@ -37,20 +37,15 @@ log = logging.getLogger("tbsim.controllers.clay")
 _HALF_PI = PI / 2
 
 
-def _setr(v: Vec2, r: float) -> None:
-    """Vec2.setr written out (the caller's vector is changed in place, as in the original)."""
-    t = v.t
-    v.r = r
-    v.y = r * jm.sin(t)
-    v.x = r * jm.cos(t)
-    if r < 0:
-        t += PI
-        while t >= PI2:
-            t -= PI2
-        while t < 0:
-            t += PI2
-        v.t = t
-        v.r = -r
+def _flip(v: Vec2, t: float, r: float) -> None:
+    """The end of Vec2.setr for a negative length r: heading turned by π, length |r|."""
+    t += PI
+    while t >= PI2:
+        t -= PI2
+    while t < 0:
+        t += PI2
+    v.t = t
+    v.r = -r
 
 
 class v_Average_vv(CachedVectorNode):
@@ -109,11 +104,17 @@ class v_Avoid_va(CachedVectorNode):
                 m = (-1 * (sphere - r)) / (sphere - safety)
             else:
                 m = 0.0
-            _setr(o, m)
+            # o.setr(m), written out: the list element itself changes, as in the original
+            ot = o.t
+            o.r = m
+            oy = o.y = m * sin(ot)
+            ox = o.x = m * cos(ot)
+            if m < 0:
+                _flip(o, ot, m)
             if abs(m) > maxmag:
                 maxmag = abs(m)
-            lx = lx + o.x
-            ly = ly + o.y
+            lx = lx + ox
+            ly = ly + oy
             if lx * lx + ly * ly > 0:
                 nonzero = (lx, ly)
         if nonzero is not None:
@@ -240,9 +241,15 @@ class v_StaticWeightedSum_va(CachedVectorNode):
         i = 0
         while i < MAX_EMBEDDED and embedded[i] is not None:
             tmp = embedded[i].value(t)
-            _setr(tmp, tmp.r * weights[i])
-            lx = lx + tmp.x
-            ly = ly + tmp.y
+            # tmp.setr(tmp.r × weight), written out (a child may hand out a stored vector)
+            k = tmp.r = tmp.r * weights[i]
+            tt = tmp.t
+            ty = tmp.y = k * sin(tt)
+            tx = tmp.x = k * cos(tt)
+            if k < 0:
+                _flip(tmp, tt, k)
+            lx = lx + tx
+            ly = ly + ty
             if lx * lx + ly * ly > 0:
                 nonzero = (lx, ly)
             i += 1
