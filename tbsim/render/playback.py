@@ -117,6 +117,7 @@ class Playback:
         self.speed = speed
         self._last = self.clock()
         self._debt = min(self._debt, 1.0)
+        self._rate.clear()  # the measured speed starts afresh at the new setting
 
     def single_step(self) -> int:
         """Pause and run exactly one step."""

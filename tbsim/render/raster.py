@@ -161,7 +161,8 @@ class RasterCanvas:
         self.draw.ellipse(box, fill=self._ink(fill), outline=self._ink(outline),
                           width=self.ss if outline is not None else 0)
 
-    def polygon(self, points: Sequence[tuple[float, float]], fill, outline=None):  # type: ignore[no-untyped-def]
+    def polygon(self, points: Sequence[tuple[float, float]], fill,  # type: ignore[no-untyped-def]
+                outline=None):
         pts = [self._px(x, y) for x, y in points]
         if len(pts) >= 2:
             self.draw.polygon(pts, fill=self._ink(fill), outline=self._ink(outline),
@@ -188,11 +189,9 @@ class RasterCanvas:
     # -- output ------------------------------------------------------------------------------
     def to_image(self) -> Any:
         """The finished picture at the output size (P images carry their palette)."""
-        from PIL import Image
-
         im = self.image
-        if self.ss > 1:
-            im = im.resize((self.width, self.height), Image.Resampling.LANCZOS)
+        if self.ss > 1:  # a box average of each ss × ss block: smooth edges, and fast
+            im = im.reduce(self.ss)
         if self.mode == "P":
             assert self.palette is not None
             im.putpalette(self.palette.to_bytes())

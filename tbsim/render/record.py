@@ -20,13 +20,7 @@ import sys
 from typing import Any
 
 from tbsim.errors import TbsimError
-from tbsim.render.raster import (
-    IMAGES_EXTRA,
-    TRANSPARENT_INDEX,
-    Palette,
-    RasterCanvas,
-    require_pillow,
-)
+from tbsim.render.raster import TRANSPARENT_INDEX, Palette, RasterCanvas, require_pillow
 from tbsim.render.scene import ViewFlags, draw_world, record_trails, shown_time
 
 #: The optional extra that brings imageio and its ffmpeg binary (see setup.cfg).

@@ -87,7 +87,8 @@ class TkCanvas:
         rp = r / self.scale
         self.widget.create_oval(cx - rp, cy - rp, cx + rp, cy + rp, fill=_hex(fill), outline=_hex(outline))
 
-    def polygon(self, points: Sequence[tuple[float, float]], fill, outline=None):  # type: ignore[no-untyped-def]
+    def polygon(self, points: Sequence[tuple[float, float]], fill,  # type: ignore[no-untyped-def]
+                outline=None):
         flat: list[float] = []
         for x, y in points:
             flat.extend(self._px(x, y))

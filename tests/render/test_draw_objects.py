@@ -66,7 +66,8 @@ def test_field_centre_line_circle_defence_zones_and_goals():
     # four corner marks (two strokes each) between (±1.37, ±0.7325) and (±1.34, ±0.7625)
     corner = [ln for ln in lines if abs(ln[1]) == 1.37]
     assert len(corner) == 8
-    assert {(ln[1] > 0, ln[2] > 0) for ln in corner} == {(True, True), (True, False), (False, True), (False, False)}
+    quadrants = {(ln[1] > 0, ln[2] > 0) for ln in corner}
+    assert quadrants == {(True, True), (True, False), (False, True), (False, False)}
 
 
 def test_field_is_not_filled_so_the_background_shows():

@@ -87,7 +87,7 @@ def test_single_step_and_restart(viewer_for, small_scene):
 
 
 def test_fastest_stays_responsive(viewer_for, small_scene):
-    v = viewer_for(small_scene(timeout=100000), speed="max")
+    v = viewer_for(small_scene(timeout=10**9), speed="max")  # cheap teams: it must not end
     v.start()
     gaps = []
     import _tkinter
@@ -99,7 +99,7 @@ def test_fastest_stays_responsive(viewer_for, small_scene):
         now = time.monotonic()
         gaps.append(now - last)
         last = now
-    assert v.playback.kernel.steps > 100  # much faster than real time (20 a second)
+    assert v.playback.running and v.playback.kernel.steps > 100  # far above 20 a second
     assert max(gaps) < 0.25  # the event loop is never held for long
     assert v.frames_drawn > 5  # and the picture keeps being redrawn
 
