@@ -31,6 +31,7 @@ from tbsim.forage.sensors import (
     VISION_FOV_DEG,
     VISION_RANGE,
     N150Sensors,
+    reach_box,
 )
 from tbsim.geometry.units import PI, PI2, best_turn_rad, clip_rad
 from tbsim.geometry.vec2 import Vec2
@@ -45,6 +46,8 @@ MAX_TURRET = 0.7854
 SONAR_RADIUS = 0.23  # declared only
 GRIPPER_POSITION = 0.35  # declared, never used: the simulated gripper point is at RADIUS
 HALF_PI = PI / 2
+#: prefilter reach of the blocking test: RADIUS plus a slack that rounding can never exceed
+_REACH = RADIUS + 1e-9
 #: the headless drawing bounds the physics clamps against (left, right, bottom, top)
 HEADLESS_BOUNDS = (-1000.0, 1000.0, -1000.0, 1000.0)
 
@@ -114,9 +117,11 @@ class SimpleN150Sim(N150Sensors, SimulatedObject):
         others = [o for o in world.objects if o is not self]
         obstacles = [o for o in others if o.is_obstacle]
         self._circles = [o for o in obstacles if getattr(o, "circular", False)]
-        self._shapes = [o for o in obstacles if not getattr(o, "circular", False)]
+        self._shapes = [(o, reach_box(o)) for o in obstacles if not getattr(o, "circular", False)]
         self._terrain = [o for o in others if not o.is_obstacle and o.is_terrain]
-        self._pushables = [o for o in others if o.is_pushable]
+        # (pushable, whether its closest point is its centre: then |x − ppx| bounds it from below)
+        self._pushables = [(o, bool(getattr(o, "closest_is_center", False)))
+                           for o in others if o.is_pushable]
         self._bind_sensors(world)
         team = [o for o in world.objects if o.is_robot and o.vision_class == self.vision_class]
         self.transceiver.bind_team(team, team[0].id if team else 0)
@@ -187,16 +192,24 @@ class SimpleN150Sim(N150Sensors, SimulatedObject):
         # obstacles (first blocker in file order) and terrain before it
         blocker = None
         for o in self._circles:
-            dx = o.x - ppx
-            dy = o.y - ppy
-            dist = sqrt(dx * dx + dy * dy)
             r = o.radius
+            lim = r + _REACH
+            dx = o.x - ppx
+            if dx > lim or dx < -lim:
+                continue
+            dy = o.y - ppy
+            if dy > lim or dy < -lim:
+                continue
+            dist = sqrt(dx * dx + dy * dy)
             if dist < r or dist - r < RADIUS:
                 blocker = o.id
                 break
-        for o in self._shapes:
+        for o, box in self._shapes:
             if blocker is not None and o.id > blocker:
                 break
+            if box is not None and (ppx < box[0] - _REACH or ppx > box[1] + _REACH
+                                    or ppy < box[2] - _REACH or ppy > box[3] + _REACH):
+                continue
             if o.closest_dist(ppx, ppy) < RADIUS:
                 blocker = o.id
                 break
@@ -211,7 +224,14 @@ class SimpleN150Sim(N150Sensors, SimulatedObject):
             self.x = x + mvx
             self.y = y + mvy
         # pushing, from the tentative point even if the move was refused
-        for o in self._pushables:
+        for o, centred in self._pushables:
+            if centred:
+                dx = o.x - ppx
+                if dx >= RADIUS or dx <= -RADIUS:
+                    continue
+                dy = o.y - ppy
+                if dy >= RADIUS or dy <= -RADIUS:
+                    continue
             if o.closest_dist(ppx, ppy) < RADIUS:
                 tmp = o.closest_point(ppx, ppy)
                 tmp.setr(RADIUS - tmp.r)
@@ -282,14 +302,12 @@ class SimpleN150Sim(N150Sensors, SimulatedObject):
             self.gripper_closed = False
         if (g == 0 or self.trigger_mode) and not self.gripper_closed and self.in_gripper is None:
             gx, gy = self.gripper_point()
-            for o in self._others:
-                if (o.center_dist(gx, gy) < GRIPPER_CAPTURE_RADIUS and o.is_pickupable
-                        and o.vision_class >= 0):
-                    self.in_gripper = o
-                    o.pick_up(self)
-                    self.trigger_mode = False
-                    self.gripper_closed = True
-                    break
+            o = self._at_gripper(gx, gy, True)
+            if o is not None:
+                self.in_gripper = o
+                o.pick_up(self)
+                self.trigger_mode = False
+                self.gripper_closed = True
         elif g == 1:
             held = self.in_gripper
             if held is not None:

@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Any
 from tbsim import jmath as jm
 from tbsim.geometry.units import PI2, best_turn_rad
 from tbsim.geometry.vec2 import Vec2
+from tbsim.objects.base import SimulatedObject
 
 if TYPE_CHECKING:
     from tbsim.kernel.world import World
@@ -35,6 +36,24 @@ VISION_HALF_FOV = 0.8726646259971648
 GRIPPER_CAPTURE_RADIUS = 0.06
 OBSTACLE_RANGE = 1.0
 KIN_RANGE = 4.0
+
+
+#: slack added to range prefilters so that rounding can never skip an object in range
+_MARGIN = 1e-9
+
+
+def reach_box(o: Any) -> tuple[float, float, float, float] | None:
+    """An object's ``reach_box`` (a box its closest points lie in), if it declares one."""
+    box = getattr(o, "reach_box", None)
+    return tuple(box) if box is not None else None  # type: ignore[return-value]
+
+
+def has_centre_rule(o: Any) -> bool:
+    """Whether ``o.get_center`` is the vector to (o.x, o.y) (or "far away" while held)."""
+    flag = getattr(o, "center_rule", None)
+    if flag is not None:
+        return bool(flag)
+    return type(o).get_center is SimulatedObject.get_center
 
 
 class N150Sensors:
@@ -63,6 +82,9 @@ class N150Sensors:
         self._opps: list[Vec2] = []
         # what the world holds, from bind(): empty until then (Init() sees an empty world)
         self._others: list[Any] = []
+        self._centred: list[tuple[Any, bool]] = []
+        self._vision_groups: dict[int, list[tuple[Any, bool]]] = {}
+        self._pickupables: list[tuple[Any, bool]] = []
         self._obstacles: list[Any] = []
         self._mate_robots: list[Any] = []
         self._opp_robots: list[Any] = []
@@ -71,7 +93,22 @@ class N150Sensors:
     def _bind_sensors(self, world: "World") -> None:
         objs = [o for o in world.objects if o is not self]
         self._others = objs
-        self._obstacles = [o for o in objs if o.is_obstacle]
+        # (object, whether get_center is the centre rule): then |x − fx| bounds its length from
+        # below, and the loops skip far objects without computing anything
+        self._centred = [(o, has_centre_rule(o)) for o in objs]
+        # per obstacle: its radius if its closest point is "towards the centre, minus the
+        # radius", else the box its closest points lie in (or None)
+        self._obstacles = [
+            (o, o.radius, None) if getattr(o, "circular", False) else (o, None, reach_box(o))
+            for o in objs if o.is_obstacle
+        ]
+        # vision candidates per class; objects leave a class only by a put-down, to −1, so a
+        # group stays a superset of its class (members are re-checked at every call)
+        groups: dict[int, list[tuple[Any, bool]]] = {}
+        for entry in self._centred:
+            groups.setdefault(entry[0].vision_class, []).append(entry)
+        self._vision_groups = groups
+        self._pickupables = [e for e in self._centred if e[0].is_pickupable]
         robots = [o for o in objs if o.is_robot]
         vc = self.vision_class
         self._mate_robots = [r for r in robots if r.vision_class == vc]
@@ -126,9 +163,23 @@ class N150Sensors:
             px = self.x
             py = self.y
             rng = self.obstacle_range
-            self._obst = [
-                o.closest_point(px, py) for o in self._obstacles if o.closest_dist(px, py) < rng
-            ]
+            reach = rng + _MARGIN
+            found = []
+            for o, r, box in self._obstacles:
+                if r is not None:
+                    lim = r + reach
+                    dx = o.x - px
+                    if dx > lim or dx < -lim:
+                        continue
+                    dy = o.y - py
+                    if dy > lim or dy < -lim:
+                        continue
+                elif box is not None and (px < box[0] - reach or px > box[1] + reach
+                                          or py < box[2] - reach or py > box[3] + reach):
+                    continue
+                if o.closest_dist(px, py) < rng:
+                    found.append(o.closest_point(px, py))
+            self._obst = found
             if t != -1:
                 self._obst_last = t
         return [Vec2(c.x, c.y) for c in self._obst]
@@ -148,8 +199,21 @@ class N150Sensors:
             py = self.y
             turret = self.turret
             seen = []
-            for o in self._others:
-                if o.vision_class == channel and o.center_dist(px, py) < VISION_RANGE:
+            lim = VISION_RANGE
+            candidates = self._vision_groups.get(channel, ())
+            if channel == -1:
+                candidates = self._centred  # put-downs join class −1: look at everything
+            for o, centred in candidates:
+                if o.vision_class != channel:
+                    continue
+                if centred:
+                    dx = o.x - px
+                    if dx >= lim or dx <= -lim:
+                        continue
+                    dy = o.y - py
+                    if dy >= lim or dy <= -lim:
+                        continue
+                if o.center_dist(px, py) < lim:
                     v = o.get_center(px, py)
                     if abs(best_turn_rad(turret, v.t)) < VISION_HALF_FOV:
                         seen.append(v)
@@ -175,14 +239,28 @@ class N150Sensors:
             if held is not None:
                 found = held.vision_class
             else:
-                found = -1
                 gx, gy = self.gripper_point()
-                for o in self._others:
-                    if o.vision_class >= 0 and o.center_dist(gx, gy) < GRIPPER_CAPTURE_RADIUS:
-                        found = o.vision_class
-                        break
+                at = self._at_gripper(gx, gy, False)
+                found = -1 if at is None else at.vision_class
             self._grip_class = found
         return self._grip_class
+
+    def _at_gripper(self, gx: float, gy: float, pickupable: bool) -> Any:
+        """The first object in file order of class ≥ 0 (and pickupable, if asked) whose centre is
+        within 0.06 m of (gx, gy), or None."""
+        lim = GRIPPER_CAPTURE_RADIUS
+        for o, centred in (self._pickupables if pickupable else self._centred):
+            if centred:
+                dx = o.x - gx
+                if dx >= lim or dx <= -lim:
+                    continue
+                dy = o.y - gy
+                if dy >= lim or dy <= -lim:
+                    continue
+            if (o.center_dist(gx, gy) < lim and o.vision_class >= 0
+                    and (o.is_pickupable or not pickupable)):
+                return o
+        return None
 
     # -- kin -----------------------------------------------------------------------------------
     def _kin(self, robots: list[Any]) -> list[Vec2]:

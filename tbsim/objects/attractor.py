@@ -39,6 +39,9 @@ class AttractorSim(SimulatedObject):
     is_pushable = True
     is_pickupable = True
     java_name = "EDU.gatech.cc.is.simulation.AttractorSim"
+    #: closest point and centre are both the vector to (x, y), or "far away" while held
+    closest_is_center = True
+    center_rule = True
 
     radius = 0.1
     fg = RED

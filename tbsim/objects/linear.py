@@ -83,6 +83,17 @@ class LineGeometry:
         self.sx, self.sy, self.ex, self.ey = x, y, end.x, end.y
         self.m = self.b = self.mrot = 0.0
 
+    @property
+    def reach_box(self) -> tuple[float, float, float, float]:
+        """(xlo, xhi, ylo, yhi): the closest-point length from P is at least P's distance to it.
+
+        The foot point always lies in the segment's bounding box (it is clamped to the endpoints
+        per axis), so the box grown by the half-width bounds ``closest_dist`` from below.
+        """
+        r = self.radius
+        return (min(self.sx, self.ex) - r, max(self.sx, self.ex) + r,
+                min(self.sy, self.ey) - r, max(self.sy, self.ey) + r)
+
     def foot(self, fx: float, fy: float) -> tuple[float, float]:
         """The nearest point of the centre line to (fx, fy), by the original's rules."""
         m = self.m

@@ -52,6 +52,14 @@ class PolygonObstacleSim(SimulatedObject):
             edges.append((ax, ay, bx, by, ex, ey, ex * ex + ey * ey))
         self._edges = tuple(edges)
 
+    @property
+    def reach_box(self) -> tuple[float, float, float, float]:
+        """(xlo, xhi, ylo, yhi) of the vertices: every candidate point (centre, edge points) is
+        inside, so the closest-point length from P is at least P's distance to the box."""
+        xs = [x for x, _ in self.vertices]
+        ys = [y for _, y in self.vertices]
+        return min(xs), max(xs), min(ys), max(ys)
+
     def _closest(self, fx: float, fy: float) -> tuple[float, float, float]:
         """The winning candidate point (cx, cy) and its distance from (fx, fy)."""
         cx = self.x

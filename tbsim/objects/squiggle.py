@@ -48,7 +48,9 @@ class SquiggleBallSim(AttractorSim):
     def bind(self, world: "World") -> None:
         super().bind(world)
         self._obstacles = [o for o in world.objects if o.is_obstacle and o is not self]
-        self._pushables = [o for o in world.objects if o.is_pushable and o is not self]
+        # (pushable, whether its closest point is its centre: then |x − ppx| bounds it)
+        self._pushables = [(o, bool(getattr(o, "closest_is_center", False)))
+                           for o in world.objects if o.is_pushable and o is not self]
 
     def step(self, dt_ms: int, world: "World") -> None:
         if self.picked_up or self.deposited:
@@ -84,11 +86,15 @@ class SquiggleBallSim(AttractorSim):
         if moveok:
             self.x = self.x + mvstep.x
             self.y = self.y + mvstep.y
-        for o in self._pushables:
+        for o, centred in self._pushables:
+            if centred:
+                dx = o.x - ppx
+                if dx >= r or dx <= -r:
+                    continue
+                dy = o.y - ppy
+                if dy >= r or dy <= -r:
+                    continue
             if o.closest_dist(ppx, ppy) < r:
                 tmp = o.closest_point(ppx, ppy)
                 tmp.setr(r - tmp.r)
                 o.push(tmp, velocity)
-
-    def state_text(self) -> str:
-        return ""
