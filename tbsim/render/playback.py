@@ -226,7 +226,8 @@ class Playback:
         speed = speed_label(self.speed)
         measured = self.measured_speed()
         if measured is not None:
-            speed += f" (now {measured:.2g}× real time)"
+            shown = f"{measured:.0f}" if measured >= 10 else f"{measured:.2g}"
+            speed += f" (now {shown}× real time)"
         parts.append(speed)
         return "   ".join(parts)
 
