@@ -11,11 +11,24 @@ import argparse
 from collections.abc import Sequence
 from typing import Any
 
+from tbsim.batch.executors import LOST
 from tbsim.batch.games import PreparedRun, run_prepared
 from tbsim.batch.progress import Progress
 from tbsim.batch.results_csv import ResultsFile
 from tbsim.batch.specs import GameResult, run_key
 from tbsim.errors import TbsimError
+
+
+class BatchIncomplete(TbsimError):
+    """Games the cluster lost were not recorded: the same command retries them (exit status 1)."""
+
+    exit_status = 1
+
+    def __init__(self, lost: list[GameResult], out: str) -> None:
+        first = lost[0].error
+        super().__init__(f"{len(lost)} games were lost by the cluster and not recorded in {out} "
+                         f"(run the same command again to retry them); the first: {first}")
+        self.lost = lost
 
 
 def key_of(run: PreparedRun) -> tuple[str, ...]:
@@ -46,6 +59,7 @@ def run_batch(
             if k not in seen:
                 seen.add(k)
                 todo.append((i, run))
+        lost: list[GameResult] = []
         distinct = len(set(keys))
         resumed = distinct - len(todo)
         bar = Progress(distinct, resumed, enabled=progress, what=what)
@@ -54,11 +68,16 @@ def run_batch(
             if todo:
                 for result in run_prepared(todo, jobs=jobs, backend=backend, address=address,
                                            wall_limit=wall_limit):
-                    results.append(result)
+                    if result.status == LOST:
+                        lost.append(result)
+                    else:
+                        results.append(result)
                     bar.advance(failed=not result.ok)
         finally:
             bar.close()
         results.rewrite_in_order(keys)
+        if lost:
+            raise BatchIncomplete(lost, out)
         return [results.finished[k] for k in keys], resumed
     finally:
         results.close()

@@ -7,7 +7,8 @@ experiments all use it. The one entry point is::
 
     for outcome in run_tasks(fn, tasks, jobs=2, backend="process", wall_limit=60.0):
         outcome.index     # position of the task in ``tasks``
-        outcome.status    # "ok", "failed" (fn raised, or its process died) or "timeout"
+        outcome.status    # "ok", "failed" (fn raised, or its process died), "timeout",
+                          # or "lost" (dask/ray lost it: worker/scheduler failure, environment)
         outcome.result    # fn(task) when ok, else None
         outcome.error     # one-paragraph error text when not ok ("" when ok)
         outcome.traceback # full traceback text when fn raised ("" otherwise)
@@ -47,6 +48,7 @@ User-facing problems (an unknown backend, a missing extra, an unreachable cluste
 from __future__ import annotations
 
 import collections
+import logging
 import multiprocessing
 import os
 import pickle
@@ -64,8 +66,10 @@ from tbsim.errors import TbsimError
 
 BACKENDS = ("process", "dask", "ray", "inline")
 
-#: statuses an outcome can have
-OK, FAILED, TIMEOUT = "ok", "failed", "timeout"
+#: statuses an outcome can have: the task ran (ok), raised or killed its process (failed), ran
+#: past the wall limit (timeout), or the cluster lost it before it could say (lost: a worker or
+#: the scheduler failed, or could not unpickle the task: not the task's fault, worth a retry)
+OK, FAILED, TIMEOUT, LOST = "ok", "failed", "timeout", "lost"
 
 
 @dataclass(frozen=True)
@@ -341,6 +345,24 @@ def remote_call(fn: Callable[[Any], Any], task: Any, index: int, wall_limit: flo
     return run_isolated(fn, task, index, wall_limit)
 
 
+# -- clusters -------------------------------------------------------------------------------
+
+def check_reachable(address: str, what: str, seconds: float = 5.0) -> None:
+    """Fail fast (TbsimError) when ``[scheme://]host:port`` does not accept a TCP connection:
+    cluster clients otherwise retry for minutes before they give up."""
+    import socket
+
+    rest = address.split("://", 1)[-1].split("/", 1)[0]
+    host, sep, port = rest.rpartition(":")
+    if not sep or not port.isdigit():
+        return  # e.g. ray's "auto": let the client find it
+    host = host.strip("[]") or "127.0.0.1"
+    try:
+        socket.create_connection((host, int(port)), timeout=seconds).close()
+    except OSError as exc:
+        raise TbsimError(f"cannot reach the {what} at {address}: {exc}") from exc
+
+
 # -- dask -----------------------------------------------------------------------------------
 
 def _dask_outcomes(fn: Callable[[Any], Any], tasks: list[Any], jobs: int, address: str | None,
@@ -353,7 +375,8 @@ def _dask_outcomes(fn: Callable[[Any], Any], tasks: list[Any], jobs: int, addres
     cluster = None
     try:
         if address:
-            client = Client(address, timeout=30)
+            check_reachable(address, "dask scheduler")
+            client = Client(address, timeout=10)
         else:
             cluster = LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
                                    dashboard_address=None)
@@ -369,7 +392,7 @@ def _dask_outcomes(fn: Callable[[Any], Any], tasks: list[Any], jobs: int, addres
             try:
                 yield fut.result()
             except Exception as exc:  # the worker itself was lost
-                yield TaskOutcome(futures[fut], FAILED, None, f"dask: {describe_exception(exc)}")
+                yield TaskOutcome(futures[fut], LOST, None, f"dask: {describe_exception(exc)}")
             fut.release()
     finally:
         client.close()
@@ -389,10 +412,12 @@ def _ray_outcomes(fn: Callable[[Any], Any], tasks: list[Any], jobs: int, address
     if not ray.is_initialized():
         try:
             if address:
-                ray.init(address=address, log_to_driver=False)
+                check_reachable(address, "ray cluster")
+                ray.init(address=address, log_to_driver=False, logging_level=logging.WARNING)
             else:
                 pythonpath = os.pathsep.join(p for p in sys.path if p)
                 ray.init(num_cpus=jobs, include_dashboard=False, log_to_driver=False,
+                         logging_level=logging.WARNING,
                          runtime_env={"env_vars": {"PYTHONPATH": pythonpath}})
         except (ConnectionError, RuntimeError, ValueError) as exc:
             raise TbsimError(f"cannot start or reach ray at {address or 'a local instance'}: {exc}") from exc
@@ -408,7 +433,7 @@ def _ray_outcomes(fn: Callable[[Any], Any], tasks: list[Any], jobs: int, address
                 try:
                     yield ray.get(ref)
                 except Exception as exc:  # the worker itself was lost
-                    yield TaskOutcome(refs[ref], FAILED, None, f"ray: {describe_exception(exc)}")
+                    yield TaskOutcome(refs[ref], LOST, None, f"ray: {describe_exception(exc)}")
     finally:
         if started:
             ray.shutdown()

@@ -13,7 +13,9 @@ Everything that can be checked before a game starts (the file, the team names, t
 math mode) is checked by :func:`prepare` in the calling process and raised as a TbsimError, so a
 typo fails at once instead of giving thirty failed rows. What happens inside a game (a team
 raising, a runaway past the wall limit, a crashed worker) is a row with status ``failed`` or
-``timeout`` and the batch goes on.
+``timeout`` and the batch goes on. A game a dask/ray cluster lost (status ``lost``: a worker or
+the scheduler failed, or the cluster's environment lacks tbsim) says nothing about the game:
+``tbsim batch`` does not record it, so the next run of the command retries it.
 """
 
 from __future__ import annotations
@@ -25,7 +27,7 @@ from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from tbsim.batch.executors import TIMEOUT, run_tasks
+from tbsim.batch.executors import run_tasks
 from tbsim.batch.specs import GameResult, RunSpec, team_names, with_teams
 from tbsim.errors import TbsimError
 
@@ -159,7 +161,7 @@ def run_prepared(
             yield run.row(index, "ok", west_score=r["west"], east_score=r["east"], steps=r["steps"],
                           sim_time_ms=r["sim_time_ms"], wall_s=outcome.wall_s, goals=r["goals"])
         else:
-            status = TIMEOUT if outcome.status == TIMEOUT else "failed"
+            status = outcome.status
             yield run.row(index, status, wall_s=outcome.wall_s, error=" ".join(outcome.error.split()))
 
 

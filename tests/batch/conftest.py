@@ -29,6 +29,15 @@ TASKS_SOURCE = textwrap.dedent('''
             os._exit(7)
         return x
 
+    def mixed(x):
+        """("echo", value), ("sleep", seconds) or ("raise", message)."""
+        what, arg = x
+        if what == "sleep":
+            time.sleep(arg)
+        if what == "raise":
+            raise ValueError(arg)
+        return arg
+
     def pid_of_worker(x):
         return os.getpid()
 ''')
