@@ -78,6 +78,9 @@ class SvgCanvas:
         try:
             with os.fdopen(fd, "w", encoding="utf-8") as f:
                 f.write(self.to_string())
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; give the file normal permissions
             os.replace(tmp, path)
         except BaseException:
             if os.path.exists(tmp):
