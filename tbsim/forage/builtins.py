@@ -1,4 +1,4 @@
-"""Built-in plugin: the forage robots, the forage objects, walls and terrain, and the bare N150
+"""Built-in plugin: the forage robots, the forage objects, walls, terrain, landmarks, and the bare N150
 control-system base classes (legal in a .dsc; they drive nothing).
 
 Registered under their fully qualified Java names with the bare class names as aliases, exactly as
@@ -17,6 +17,7 @@ from tbsim.objects.attractor import (
     AttractorSim,
 )
 from tbsim.objects.bin import BinSim
+from tbsim.objects.landmark import ColorTransitionSim, LandmarkSim
 from tbsim.objects.linear import LinearObstacleSim, LineSim
 from tbsim.objects.polygon import PolygonObstacleSim
 from tbsim.objects.squiggle import SquiggleBallSim
@@ -45,6 +46,8 @@ OBJECTS = (
     HighwaySim,
     SlowTerrainSim,
     ImpassableTerrainSim,
+    LandmarkSim,
+    ColorTransitionSim,
 )
 ROBOTS = (SimpleN150Sim, MultiForageN150Sim)
 

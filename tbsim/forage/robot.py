@@ -378,8 +378,12 @@ class SimpleN150Sim(N150Sensors, SimulatedObject):
         for k in range(centre - VISION_FOV_DEG // 2, centre + VISION_FOV_DEG // 2 + 1, 5):
             a = k * PI2 / 360.0
             pts.append((x + VISION_RANGE * jm.cos(a), y + VISION_RANGE * jm.sin(a)))
-        for (x1, y1), (x2, y2) in zip(pts, pts[1:]):
-            canvas.line(x1, y1, x2, y2, self.bg, 1.0)
+        polyline = getattr(canvas, "polyline", None)
+        if polyline is not None:
+            polyline(pts, self.bg, 1.0)
+        else:
+            for (x1, y1), (x2, y2) in zip(pts, pts[1:]):
+                canvas.line(x1, y1, x2, y2, self.bg, 1.0)
         st = self.st
         half = RADIUS / 2.0
         canvas.line(x, y, x + half * jm.cos(st), y + half * jm.sin(st), self.bg, 1.0)
@@ -390,6 +394,11 @@ class SimpleN150Sim(N150Sensors, SimulatedObject):
 
     def state_text(self) -> str:
         return self.display_string
+
+    @property
+    def num(self) -> int:
+        """What the robot-ids view shows: the player number (§1.7)."""
+        return self._player_number
 
 
 class MultiForageN150Sim(SimpleN150Sim):
