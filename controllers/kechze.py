@@ -303,7 +303,7 @@ class Kechze(ControlSystem):
             heading = norm_pi(self._go_behind_ball())
         elif self._closest_to(me.x, me.y, 0.0, 0.0) and sqrt(bx * bx + by * by) > CENTER_RADIUS:
             label = "Center"
-            wait = Vec2(CENTER_OFFSET, 0) if ourgoal.x > 0 else Vec2(-CENTER_OFFSET, 0)
+            wait = Vec2(CENTER_OFFSET, 0.0) if ourgoal.x > 0 else Vec2(-CENTER_OFFSET, 0.0)
             wait.sub(me)
             heading, speed = self._ease(curr_time, wait.x, wait.y, PI if east else 0.0)
         else:

@@ -185,7 +185,7 @@ class v_Swirl_vv(CachedVectorNode):
 
     def update(self, t: int) -> None:
         last = self.last
-        last.setr(0)
+        last.setr(0.0)
         obs = self.obstacle.value(t)
         ref = self.reference.value(t).t
         td = -best_turn_rad(ref, obs.t)
