@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from tbsim import dsc
@@ -92,7 +94,7 @@ def test_a_bare_name_falls_back_to_the_domain_class_that_fits_the_robot():
     k = _kernel(text)
     k.start_trial()
     assert isinstance(k.world.controllers[0], WallsSchemaDemo)
-    soccer = dsc.load("descriptions/robocup.dsc")
+    soccer = dsc.load(str(Path(__file__).resolve().parents[2] / "descriptions" / "robocup.dsc"))
     k = Kernel(soccer, timeout=100)
     k.start_trial()
     assert any(isinstance(c, SchemaDemo) for c in k.world.controllers)
