@@ -166,7 +166,11 @@ class SocSmallSensors:
         self.kin_range = r
 
     def get_obstacles(self, t: int) -> list[Vec2]:
-        """Closest-point vectors of every obstacle in range (robots, corners; not the ball)."""
+        """Closest-point vectors of every obstacle in range (robots, corners; not the ball).
+
+        As for teammates, the cache holds ``Vec2(c.x, c.y)`` of each closest point and every call
+        returns fresh copies. (No stock team reads this sensor, so no reference game pins it.)
+        """
         if t > self._obst_last or t == -1:
             px = self.x
             py = self.y
@@ -175,7 +179,7 @@ class SocSmallSensors:
             for o in self._obstacles:
                 c = o.closest_point(px, py)
                 if c.r < rng:
-                    found.append(c)
+                    found.append(Vec2(c.x, c.y))  # cached like the kin sensors: rebuilt from x, y
             self._obst = found
             if t != -1:
                 self._obst_last = t
