@@ -82,3 +82,13 @@ def _print_result(args: argparse.Namespace, result) -> None:  # type: ignore[no-
                 )
             else:
                 print(f"trial {trial.trial + 1}: {trial.steps} steps, {trial.sim_time_ms} ms simulated")
+            forage = rep.get("forage")
+            if forage:
+                def counts(kind: str) -> str:
+                    items = forage.get(kind) or {}
+                    total = sum(items.values())
+                    detail = ", ".join(f"{n} {c}" for c, n in sorted(items.items()))
+                    return f"{total}" + (f" ({detail})" if detail else "")
+
+                print(f"  picked up {counts('picked_up')}; delivered {counts('delivered')}; "
+                      f"remaining {counts('remaining')}")
