@@ -4,8 +4,9 @@ Java's reference runs used fdlibm everywhere; tbsim's exact mode does too, so th
 must come out identical: same final score, and for the stock game the same goal times. A
 mismatch means a bit differs somewhere in kernel, physics, sensors or teams.
 
-Each game takes 4–10 s (exact math is pure Python). By default three games run, which between
-them exercise all five teams; set TBSIM_ALL_REFERENCE_GAMES=1 to play all nineteen.
+Each game takes 3–8 s (exact math is pure Python); all nineteen run by default (about two
+minutes). Set TBSIM_QUICK_REFERENCE_GAMES=1 to play only three, which between them exercise all
+five teams.
 """
 
 from __future__ import annotations
@@ -22,14 +23,14 @@ DEFAULT_GAMES = {
     ("BasicTeam", "GoToBall", 3),
     ("Kechze", "BasicTeam", 3),
 }
-ALL_GAMES = os.environ.get("TBSIM_ALL_REFERENCE_GAMES", "") not in ("", "0")
+ALL_GAMES = os.environ.get("TBSIM_QUICK_REFERENCE_GAMES", "") in ("", "0")
 
 
 def _params():
     for key in GAME_RESULTS:
         marks = [pytest.mark.slow]
         if key not in DEFAULT_GAMES and not ALL_GAMES:
-            marks.append(pytest.mark.skip(reason="set TBSIM_ALL_REFERENCE_GAMES=1 to play it"))
+            marks.append(pytest.mark.skip(reason="TBSIM_QUICK_REFERENCE_GAMES is set"))
         yield pytest.param(key, id=f"{key[0]}-vs-{key[1]}-seed{key[2]}", marks=marks)
 
 
