@@ -24,6 +24,8 @@ COMMANDS = (
     "view",
     "batch",
     "tournament",
+    "learn",
+    "experiment",
 )
 
 

@@ -8,7 +8,8 @@ traces                  replacing (dutch for         accumulating | replacing | 
                         true_online)                 none (= λ 0)
 alpha                   per controller (shooter      the paper's α = step size summed over the
                         0.1, interceptor 0.007)      tilings (``alpha_total``; per weight α/n)
-alpha_per_weight        —                            alternative: the per-weight step size
+alpha_per_weight        —                            the per-weight step size instead (wins over
+                                                     alpha when both are given)
 gamma                   0.93                         discount
 lambda                  0.9                          trace decay
 epsilon                 0.1                          ε-greedy exploration
@@ -115,8 +116,6 @@ def read_settings(options: dict[str, str], owner: str, default_alpha: float) -> 
         if algorithm == "peng" and traces == "replacing-clear":
             raise TbsimError(f"option traces=replacing_clear ({owner}): Peng's Q(λ) takes "
                              "accumulating, replacing or none")
-    if o.has("alpha") and o.has("alpha_per_weight"):
-        raise TbsimError(f"options alpha and alpha_per_weight ({owner}): give only one")
     per_weight = o.float("alpha_per_weight", 0.0, lo=0.0) if o.has("alpha_per_weight") else None
     total = None if per_weight is not None else o.float("alpha", default_alpha, lo=0.0)
     return LearnerSettings(

@@ -110,8 +110,8 @@ class InterceptionReferee(EpisodeReferee):
         b = self.ball
         vx = b.vx
         vy = b.vy
-        if vx == 0.0:
-            return
+        if vx == 0.0 or abs(b.x) + b.vr * self.dt + b.radius + 0.01 < FIELD_X:
+            return  # at rest, or too far from either goal line to reach it in one step
         mt = jm.atan2(vy, vx)
         mr = sqrt(vx * vx + vy * vy) * self.dt
         ppx = b.x + mr * jm.cos(mt)

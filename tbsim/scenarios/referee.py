@@ -207,6 +207,8 @@ class EpisodeReferee(SimulatedObject):
             if self.phase == WAITING:
                 self.episode = self.first_episode - 1
                 self._next_episode()
+                if self.phase != FINISHED:
+                    self.maintain_rules()
             return
         self.dt = dt_ms / 1000.0
         phase = self.phase

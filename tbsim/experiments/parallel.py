@@ -1,0 +1,58 @@
+"""Running many independent learning runs in parallel, through the batch executor.
+
+This is the one place that talks to :mod:`tbsim.batch.executors`; ``tbsim learn`` and
+``tbsim experiment`` both call :func:`run_specs`.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Sequence
+
+from tbsim.experiments.progress import CsvRowCounter, ProgressBar, watch_rows
+from tbsim.experiments.results import run_paths
+from tbsim.experiments.runner import RunOutcome, RunSpec, execute_run
+
+__all__ = ["RunFailure", "run_specs"]
+
+
+class RunFailure:
+    """A run that raised: its spec and the error text."""
+
+    def __init__(self, spec: RunSpec, error: str, traceback: str) -> None:
+        self.spec = spec
+        self.error = error
+        self.traceback = traceback
+
+
+def run_specs(specs: Sequence[RunSpec], *, jobs: int | None = None,
+              progress: bool | None = None) -> tuple[list[RunOutcome], list[RunFailure]]:
+    """Execute every run (in worker processes when there are several and ``jobs`` > 1);
+    returns the outcomes in spec order and the failures. ``progress``: None = on a terminal."""
+    from tbsim.batch.executors import default_jobs, run_tasks
+
+    specs = list(specs)
+    if not specs:
+        return [], []
+    n_jobs = min(jobs or default_jobs(), len(specs))
+    backend = "inline" if n_jobs == 1 else "process"
+    total = sum(s.episodes for s in specs)
+    bar = ProgressBar(total, enabled=progress)
+    files = [run_paths(s.out_dir, s.run)["csv"] for s in specs if s.out_dir]
+    counter = CsvRowCounter(files)
+    stop = threading.Event()
+    watcher = watch_rows(bar, counter, stop)
+    outcomes: dict[int, RunOutcome] = {}
+    failures: list[RunFailure] = []
+    try:
+        for out in run_tasks(execute_run, specs, jobs=n_jobs, backend=backend):
+            if out.ok:
+                outcomes[out.index] = out.result
+            else:
+                failures.append(RunFailure(specs[out.index], out.error, out.traceback))
+    finally:
+        stop.set()
+        if watcher.is_alive():
+            watcher.join()
+        bar.close()
+    return [outcomes[i] for i in sorted(outcomes)], failures
