@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import argparse
 from collections.abc import Sequence
-from typing import Any
 
 from tbsim.batch.executors import LOST
 from tbsim.batch.games import PreparedRun, run_prepared
@@ -129,7 +128,7 @@ def check_batch_args(args: argparse.Namespace) -> None:
         raise TbsimError("--address needs --backend dask or --backend ray")
 
 
-def seeds_of(args: argparse.Namespace, scene: Any) -> list[int | None]:
+def seeds_of(args: argparse.Namespace) -> list[int | None]:
     from tbsim.batch.specs import parse_seeds
 
     if args.seeds is None:

@@ -33,7 +33,7 @@ def run(args: argparse.Namespace) -> int:
     specs = [RunSpec(file=args.file, scene=scene, seed=seed, west=args.west, east=args.east,
                      options=options, math=args.math or "exact", timeout=args.timeout,
                      paths=tuple(args.path))
-             for seed in seeds_of(args, scene)]
+             for seed in seeds_of(args)]
     runs = prepare(specs)
     results, resumed = run_batch(runs, args.out, jobs=args.jobs, backend=args.backend,
                                  address=args.address, wall_limit=args.wall_limit,

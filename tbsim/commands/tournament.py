@@ -66,7 +66,7 @@ def run(args: argparse.Namespace) -> int:
     pairs = pairings(teams, args.self_play)
     specs = [RunSpec(file=args.file, scene=scene, seed=seed, west=w, east=e, options=options,
                      math=args.math or "exact", timeout=args.timeout, paths=tuple(args.path))
-             for seed in seeds_of(args, scene) for w, e in pairs]
+             for seed in seeds_of(args) for w, e in pairs]
     runs = prepare(specs)
     results, resumed = run_batch(runs, args.out, jobs=args.jobs, backend=args.backend,
                                  address=args.address, wall_limit=args.wall_limit,
