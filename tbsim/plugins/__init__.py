@@ -47,8 +47,37 @@ __all__ = [
     "Registry",
     "build_registry",
     "hookimpl",
+    "lazy",
     "make_plugin_manager",
 ]
+
+
+class lazy:  # noqa: N801 - used like a function in register() calls
+    """A factory that imports ``"package.module:Class"`` on first use.
+
+    Plugins register with it so that listing or resolving names does not import heavy modules
+    (numpy, a team's dependencies) for classes a scene does not use::
+
+        register("control", "LearningShooter", lazy("tbsim.controllers.learning.shooter:LearningShooter"))
+    """
+
+    __slots__ = ("target", "_cls")
+
+    def __init__(self, target: str) -> None:
+        self.target = target
+        self._cls = None
+
+    def resolve(self) -> type:
+        if self._cls is None:
+            module, _, attr = self.target.partition(":")
+            self._cls = getattr(importlib.import_module(module), attr)
+        return self._cls
+
+    def __call__(self) -> object:
+        return self.resolve()()
+
+    def __repr__(self) -> str:
+        return f"lazy({self.target!r})"
 
 
 def make_plugin_manager(
