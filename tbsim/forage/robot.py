@@ -24,7 +24,7 @@ from math import copysign, sqrt
 from typing import TYPE_CHECKING, Any
 
 from tbsim import jmath as jm
-from tbsim.communication import Message, Transceiver
+from tbsim.communication import Transceiver
 from tbsim.forage.sensors import (
     GRIPPER_CAPTURE_RADIUS,
     RADIUS,
@@ -36,6 +36,7 @@ from tbsim.forage.sensors import (
 from tbsim.geometry.units import PI, PI2, best_turn_rad, clip_rad
 from tbsim.geometry.vec2 import Vec2
 from tbsim.objects.base import SimulatedObject
+from tbsim.objects.robot import RobotCommon
 
 if TYPE_CHECKING:
     from tbsim.kernel.world import World
@@ -52,7 +53,7 @@ _REACH = RADIUS + 1e-9
 HEADLESS_BOUNDS = (-1000.0, 1000.0, -1000.0, 1000.0)
 
 
-class SimpleN150Sim(N150Sensors, SimulatedObject):
+class SimpleN150Sim(N150Sensors, RobotCommon, SimulatedObject):
     """A Nomad 150 with a turret (``EDU.gatech.cc.is.abstractrobot.SimpleN150Sim``)."""
 
     is_obstacle = True
@@ -284,9 +285,6 @@ class SimpleN150Sim(N150Sensors, SimulatedObject):
         self.x = p.x
         self.y = p.y
 
-    def set_display_string(self, s: str) -> None:
-        self.display_string = s
-
     # -- gripper -------------------------------------------------------------------------------
     def set_gripper_fingers(self, t: int, g: float) -> None:
         """g ≥ 1 opens (dropping what is held), 0 closes (picking up), < 0 arms the trigger."""
@@ -322,28 +320,6 @@ class SimpleN150Sim(N150Sensors, SimulatedObject):
 
     def set_gripper_height(self, t: int, h: float) -> None:
         """No effect in simulation."""
-
-    # -- communication -----------------------------------------------------------------------
-    def broadcast(self, message: Message) -> None:
-        self.transceiver.broadcast(message)
-
-    def unicast(self, id: int, message: Message) -> None:
-        self.transceiver.unicast(id, message)
-
-    def multicast(self, ids: list[int], message: Message) -> None:
-        self.transceiver.multicast(ids, message)
-
-    def get_receive_channel(self):  # type: ignore[no-untyped-def]
-        return self.transceiver.buffer.cursor()
-
-    def set_communication_max_range(self, r: float) -> None:
-        self.transceiver.max_range = r
-
-    def connected(self) -> bool:
-        return True
-
-    def receive(self, message: Message) -> None:
-        self.transceiver.receive(message)
 
     # -- object protocol -----------------------------------------------------------------------
     def closest_point(self, fx: float, fy: float) -> Vec2:
@@ -391,9 +367,6 @@ class SimpleN150Sim(N150Sensors, SimulatedObject):
         if held is not None and hasattr(held, "draw_at"):
             gx, gy = self.gripper_point()
             held.draw_at(canvas, gx, gy)
-
-    def state_text(self) -> str:
-        return self.display_string
 
     @property
     def num(self) -> int:

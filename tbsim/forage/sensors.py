@@ -115,30 +115,7 @@ class N150Sensors:
         self._opp_robots = [r for r in robots if r.vision_class != vc]
         self._player_number = self.id % (len(self._mate_robots) + 1)
 
-    # -- time, identity, position ----------------------------------------------------------
-    def get_time(self) -> int:
-        """The robot's own clock in ms (0 during the first control phase)."""
-        return self.time  # type: ignore[attr-defined,no-any-return]
-
-    def get_id(self, t: int = -1) -> int:
-        """The load id (index in the world, file order)."""
-        return self.id
-
-    def set_id(self, id: int) -> None:
-        self.id = id
-
-    def get_player_number(self, t: int = -1) -> int:
-        """``id mod (number of teammates + 1)``."""
-        return self._player_number
-
-    def get_dictionary(self):  # type: ignore[no-untyped-def]
-        """The scene's shared ``dictionary`` table."""
-        return self.dictionary  # type: ignore[attr-defined]
-
-    def get_position(self, t: int = -1) -> Vec2:
-        """Absolute position, a new vector (never cached)."""
-        return Vec2(self.x, self.y)
-
+    # -- headings -------------------------------------------------------------------------
     def get_steer_heading(self, t: int = -1) -> float:
         """The body heading, in [0, 2π] (not flipped when driving in reverse)."""
         return self.st  # type: ignore[attr-defined,no-any-return]

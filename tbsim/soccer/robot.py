@@ -18,10 +18,11 @@ from math import copysign, sqrt
 from typing import TYPE_CHECKING
 
 from tbsim import jmath as jm
-from tbsim.communication import Message, Transceiver
+from tbsim.communication import Transceiver
 from tbsim.geometry.units import PI2, best_turn_rad, clip_rad
 from tbsim.geometry.vec2 import Vec2
 from tbsim.objects.base import SimulatedObject
+from tbsim.objects.robot import RobotCommon
 from tbsim.soccer.sensors import SocSmallSensors
 
 if TYPE_CHECKING:
@@ -48,7 +49,7 @@ def _zero_move_changes_bits(x: float, mvx: float, y: float, mvy: float) -> bool:
     )
 
 
-class SocSmallSim(SocSmallSensors, SimulatedObject):
+class SocSmallSim(SocSmallSensors, RobotCommon, SimulatedObject):
     """A RoboCup small-size soccer robot (``EDU.gatech.cc.is.abstractrobot.SocSmallSim``)."""
 
     is_obstacle = True
@@ -268,37 +269,6 @@ class SocSmallSim(SocSmallSensors, SimulatedObject):
         self.x = p.x
         self.x = p.y
 
-    def set_display_string(self, s: str) -> None:
-        """Text shown next to the robot when view_robot_state is on."""
-        self.display_string = s
-
-    # -- communication ---------------------------------------------------------------------
-    def broadcast(self, message: Message) -> None:
-        """Send a copy to every teammate (not to yourself). Immediate, unlimited range."""
-        self.transceiver.broadcast(message)
-
-    def unicast(self, id: int, message: Message) -> None:
-        """Send a copy to the teammate in slot ``id`` (its player number)."""
-        self.transceiver.unicast(id, message)
-
-    def multicast(self, ids: list[int], message: Message) -> None:
-        """Send a copy to each slot in ``ids``."""
-        self.transceiver.multicast(ids, message)
-
-    def get_receive_channel(self):  # type: ignore[no-untyped-def]
-        """A new cursor over received messages, starting at the oldest still buffered."""
-        return self.transceiver.buffer.cursor()
-
-    def set_communication_max_range(self, r: float) -> None:
-        """Stored, never applied (as in TeamBots)."""
-        self.transceiver.max_range = r
-
-    def connected(self) -> bool:
-        return True
-
-    def receive(self, message: Message) -> None:
-        self.transceiver.receive(message)
-
     # -- object protocol -------------------------------------------------------------------
     circular = True
 
@@ -332,5 +302,3 @@ class SocSmallSim(SocSmallSensors, SimulatedObject):
             canvas.polygon(wedge_points(x, y, RADIUS, a, a + half_pi, 6), colour, None)
         canvas.line(x, y, x + RADIUS * cos(st), y + RADIUS * sin(st), 0x000000, 1.0)
 
-    def state_text(self) -> str:
-        return self.display_string

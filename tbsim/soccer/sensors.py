@@ -49,40 +49,7 @@ class SocSmallSensors:
         self._mate_robots = [r for r in robots if r is not self and r.vision_class == vc]
         self._opp_robots = [r for r in robots if r.vision_class != vc]
 
-    # -- time and identity -----------------------------------------------------------------
-    def get_time(self) -> int:
-        """Milliseconds of simulated time since this robot was created (0 in the first step)."""
-        return self.time
-
-    def get_id(self, t: int = -1) -> int:
-        """The unique simulation id (index in the world, file order)."""
-        return self.id
-
-    def set_id(self, id: int) -> None:
-        self.id = id
-
-    def get_player_number(self, t: int = -1) -> int:
-        """id % team size (0 is the goalie spot in the stock layout)."""
-        return self._player_number
-
-    def get_dictionary(self):  # type: ignore[no-untyped-def]
-        """The scene's shared ``dictionary`` table (get_string / get_double / get_int)."""
-        return self.dictionary
-
-    def get_foreground_color(self) -> int:
-        return self.fg
-
-    def get_background_color(self) -> int:
-        return self.bg
-
-    def quit(self) -> None:
-        """Does nothing (as in TeamBots)."""
-
     # -- positions -------------------------------------------------------------------------
-    def get_position(self, t: int = -1) -> Vec2:
-        """Absolute position (a new vector)."""
-        return Vec2(self.x, self.y)
-
     def get_steer_heading(self, t: int = -1) -> float:
         """Current heading (radians); [0, 2π] normally, an atan2 value right after a goal."""
         return self.st
