@@ -18,6 +18,8 @@ MODES = ("fast", "exact")
 
 sin = _math.sin
 cos = _math.cos
+tan = _math.tan
+atan = _math.atan
 atan2 = _math.atan2
 acos = _math.acos
 log = _math.log
@@ -28,13 +30,15 @@ _mode = "fast"
 
 def use(mode: str) -> None:
     """Select the math library for the whole process: ``"fast"`` or ``"exact"``."""
-    global sin, cos, atan2, acos, log, _mode
+    global sin, cos, tan, atan, atan2, acos, log, _mode
     if mode == "fast":
         sin, cos, atan2, acos, log = _math.sin, _math.cos, _math.atan2, _math.acos, _math.log
+        tan, atan = _math.tan, _math.atan
     elif mode == "exact":
         from tbsim.jmath import fdlibm
 
         sin, cos, atan2, acos, log = fdlibm.sin, fdlibm.cos, fdlibm.atan2, fdlibm.acos, fdlibm.log
+        tan, atan = fdlibm.tan, fdlibm.atan
     else:
         raise ValueError(f"unknown math mode {mode!r}; choose one of {', '.join(MODES)}")
     _mode = mode
