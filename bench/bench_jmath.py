@@ -2,7 +2,8 @@
 
 Run from the checkout: ``python3 bench/bench_jmath.py [--n N] [--repeat R]``. Argument ranges are
 the simulator's typical ones (spec §0.5): atan2 of y, x in [-3, 3]; sin/cos of angles in [0, 2π]
-and [-π, π]; acos in [-1, 1]; log of nextGaussian's s in (0, 1). Prints nanoseconds per call, loop
+and [-π, π]; tan in [0, π] (segment objects take tan(atan(m) + π/2)) and [-π, π]; atan in [-3, 3];
+acos in [-1, 1]; log of nextGaussian's s in (0, 1). Prints nanoseconds per call, loop
 included (the cost of calling a trivial Python function is printed for scale); every case is timed
 once per round for R rounds and its best round counts (robust against other processes).
 """
@@ -60,6 +61,7 @@ def main() -> None:
     data = {
         "[0,2pi]": [rng.uniform(0.0, two_pi) for _ in range(n)],
         "[-pi,pi]": [rng.uniform(-math.pi, math.pi) for _ in range(n)],
+        "[0,pi]": [rng.uniform(0.0, math.pi) for _ in range(n)],
         "[-1,1]": [rng.uniform(-1.0, 1.0) for _ in range(n)],
         "(0,1)": [rng.uniform(1e-9, 1.0) for _ in range(n)],
     }
@@ -77,6 +79,11 @@ def main() -> None:
         for rname in ("[0,2pi]", "[-pi,pi]"):
             cases[f"{fname} {rname}"] = (lambda f, d: lambda: _time_unary(f, d))(getattr(fdlibm, fname), data[rname])
             cases[f"math.{fname} {rname}"] = (lambda f, d: lambda: _time_unary(f, d))(getattr(math, fname), data[rname])
+    for rname in ("[0,pi]", "[-pi,pi]"):
+        cases[f"tan {rname}"] = (lambda d: lambda: _time_unary(fdlibm.tan, d))(data[rname])
+        cases[f"math.tan {rname}"] = (lambda d: lambda: _time_unary(math.tan, d))(data[rname])
+    cases["atan [-3,3]"] = lambda: _time_unary(fdlibm.atan, xs)
+    cases["math.atan [-3,3]"] = lambda: _time_unary(math.atan, xs)
     cases["acos [-1,1]"] = lambda: _time_unary(fdlibm.acos, data["[-1,1]"])
     cases["math.acos [-1,1]"] = lambda: _time_unary(math.acos, data["[-1,1]"])
     cases["log (0,1)"] = lambda: _time_unary(fdlibm.log, data["(0,1)"])
@@ -96,8 +103,8 @@ def main() -> None:
           f"loop included (a trivial Python function: {ns['call1']:.0f} ns with 1 argument, "
           f"{ns['call2']:.0f} ns with 2)")
     print(f"{'function':16s} {'fdlibm':>8s} {'math':>8s} {'ratio':>6s}")
-    for k in ["atan2 [-3,3]^2", "sin [0,2pi]", "sin [-pi,pi]", "cos [0,2pi]", "cos [-pi,pi]", "acos [-1,1]",
-              "log (0,1)"]:
+    for k in ["atan2 [-3,3]^2", "sin [0,2pi]", "sin [-pi,pi]", "cos [0,2pi]", "cos [-pi,pi]", "tan [0,pi]",
+              "tan [-pi,pi]", "atan [-3,3]", "acos [-1,1]", "log (0,1)"]:
         mine, ref = ns[k], ns["math." + k]
         print(f"{k:16s} {mine:8.0f} {ref:8.0f} {mine / ref:6.1f}")
     nd, rr = ns["next_double"], ns["random.random"]
