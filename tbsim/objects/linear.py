@@ -49,11 +49,13 @@ def java_divide(a: float, b: float) -> float:
 
 
 def _tan(x: float) -> float:
-    return getattr(jm, "tan", math.tan)(x)
+    """Java's ``Math.tan`` in the mode in force (fdlibm in exact mode)."""
+    return jm.tan(x)
 
 
 def _atan(x: float) -> float:
-    return getattr(jm, "atan", math.atan)(x)
+    """Java's ``Math.atan`` in the mode in force (fdlibm in exact mode)."""
+    return jm.atan(x)
 
 
 class LineGeometry:
