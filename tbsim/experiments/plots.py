@@ -69,6 +69,7 @@ def plot_grid(path: str, title: str, rows: list[dict[str, Any]], with_paper: boo
     if with_paper:
         axes[0][1].set_title("Leng & Lim (2011) Table 1", fontsize=9)
     for ax in axes[0]:
+        ax.set_xticks([0.001, 0.005, 0.01, 0.015, 0.02])
         ax.set_xlabel("α")
         ax.set_ylabel("average reward per episode")
         ax.grid(alpha=0.3)

@@ -60,8 +60,8 @@ def write_report(path: str, *, profile: Profile, command: str, elapsed_s: float,
           f"moving averages (mean ± 1 s.e. over runs); \"last\" means the final {profile.tail} episodes.",
           "",
           f"Command: `{command}` — tbsim {version}, {math} math, {jobs} worker(s). "
-          f"{n_runs} runs, {n_episodes} episodes, {n_steps} simulation steps in "
-          f"{elapsed_s / 60:.1f} min of wall time.", ""]
+          f"{n_runs} runs, {n_episodes} episodes; this invocation ran {n_steps} simulation steps "
+          f"in {elapsed_s / 60:.1f} min of wall time (runs found complete are reused).", ""]
     if full_estimate_s:
         L += [f"The full profile (30 runs × 2000 episodes per configuration, ×8 check over the whole "
               f"grid) needs about {full_estimate_s / 3600:.1f} h on this machine with the same number "
@@ -84,9 +84,11 @@ def write_report(path: str, *, profile: Profile, command: str, elapsed_s: float,
         L += [f"**tbsim, last {profile.tail} episodes:**", ""] + _grid_markdown(rows, "mean_return_last") + [""]
         if name == "table1":
             L += ["**Leng & Lim (2011), Table 1:**", ""] + _grid_markdown(rows, "paper") + [""]
-        L += [f"Mean episode length (steps): " + ", ".join(
-            f"γ {r['gamma']} α {r['alpha']}: {r['mean_steps']:.1f}" for r in rows
-            if r["alpha"] in (0.001, 0.007, 0.02)) + ".", ""]
+        lengths = [r["mean_steps"] for r in rows if r["mean_steps"] == r["mean_steps"]]
+        if lengths:
+            L += [f"Mean episode length over the cells: {min(lengths):.1f} to {max(lengths):.1f} "
+                  "steps (choosing the heading at random takes about 78; the best fixed heading "
+                  "about 34).", ""]
     for name, c in curves.items():
         L += [f"## {c['title']}", "",
               f"Data: `{name}.csv`" + (f", plot `{name}.png`." if plots else "."), ""]
