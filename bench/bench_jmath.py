@@ -15,6 +15,7 @@ import math
 import random
 import sys
 import time
+from functools import partial
 from pathlib import Path
 from typing import Callable
 
@@ -80,10 +81,10 @@ def main() -> None:
             cases[f"{fname} {rname}"] = (lambda f, d: lambda: _time_unary(f, d))(getattr(fdlibm, fname), data[rname])
             cases[f"math.{fname} {rname}"] = (lambda f, d: lambda: _time_unary(f, d))(getattr(math, fname), data[rname])
     for rname in ("[0,pi]", "[-pi,pi]"):
-        cases[f"tan {rname}"] = (lambda d: lambda: _time_unary(fdlibm.tan, d))(data[rname])
-        cases[f"math.tan {rname}"] = (lambda d: lambda: _time_unary(math.tan, d))(data[rname])
-    cases["atan [-3,3]"] = lambda: _time_unary(fdlibm.atan, xs)
-    cases["math.atan [-3,3]"] = lambda: _time_unary(math.atan, xs)
+        cases[f"tan {rname}"] = partial(_time_unary, fdlibm.tan, data[rname])
+        cases[f"math.tan {rname}"] = partial(_time_unary, math.tan, data[rname])
+    cases["atan [-3,3]"] = partial(_time_unary, fdlibm.atan, xs)
+    cases["math.atan [-3,3]"] = partial(_time_unary, math.atan, xs)
     cases["acos [-1,1]"] = lambda: _time_unary(fdlibm.acos, data["[-1,1]"])
     cases["math.acos [-1,1]"] = lambda: _time_unary(math.acos, data["[-1,1]"])
     cases["log (0,1)"] = lambda: _time_unary(fdlibm.log, data["(0,1)"])
