@@ -26,6 +26,7 @@ class ProgressBar:
         self.t0 = time.monotonic()
         self.count = 0
         self._last_draw = 0.0
+        self._drawn = -1
 
     def update(self, count: int, force: bool = False) -> None:
         self.count = count
@@ -38,6 +39,7 @@ class ProgressBar:
         if not force and now - self._last_draw < 0.2:
             return
         self._last_draw = now
+        self._drawn = count
         width = 30
         frac = min(1.0, count / self.total) if self.total else 1.0
         bar = "#" * int(frac * width) + "." * (width - int(frac * width))
@@ -49,7 +51,8 @@ class ProgressBar:
 
     def close(self) -> None:
         if self.enabled:
-            self.update(self.count, force=True)
+            if self._drawn != self.count:
+                self.update(self.count, force=True)
             self.stream.write("\n")
             self.stream.flush()
 
