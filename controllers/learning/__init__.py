@@ -11,8 +11,22 @@ They run inside the episodes of a referee from :mod:`tbsim.scenarios` (see
 ``descriptions/shooting.dsc`` and ``descriptions/interception.dsc``).
 """
 
-from tbsim.controllers.learning.goalie import ScriptedGoalie
-from tbsim.controllers.learning.interceptor import LearningInterceptor
-from tbsim.controllers.learning.shooter import LearningShooter
+from __future__ import annotations
+
+import importlib
+from typing import Any
 
 __all__ = ["LearningInterceptor", "LearningShooter", "ScriptedGoalie"]
+
+_WHERE = {
+    "LearningInterceptor": "tbsim.controllers.learning.interceptor",
+    "LearningShooter": "tbsim.controllers.learning.shooter",
+    "ScriptedGoalie": "tbsim.controllers.learning.goalie",
+}
+
+
+def __getattr__(name: str) -> Any:
+    # Imported on first use, so that registering the plugin does not import numpy.
+    if name in _WHERE:
+        return getattr(importlib.import_module(_WHERE[name]), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

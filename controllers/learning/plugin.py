@@ -3,27 +3,30 @@
 Control systems: ``LearningShooter``, ``LearningInterceptor``, ``ScriptedGoalie`` (also under
 ``tbsim.controllers.learning.*``). Objects: ``tbsim.scenarios.ShootingReferee`` and
 ``tbsim.scenarios.InterceptionReferee`` (also bare).
+
+Registration is lazy (:class:`tbsim.plugins.lazy`): these classes need numpy, which a soccer game
+that does not use them should not pay for at start-up.
 """
 
 from __future__ import annotations
 
-from tbsim.plugins import hookimpl
-from tbsim.scenarios import REFEREES
-
-from tbsim.controllers.learning.goalie import ScriptedGoalie
-from tbsim.controllers.learning.interceptor import LearningInterceptor
-from tbsim.controllers.learning.shooter import LearningShooter
+from tbsim.plugins import hookimpl, lazy
 
 CONTROL_SYSTEMS = {
-    "LearningShooter": LearningShooter,
-    "LearningInterceptor": LearningInterceptor,
-    "ScriptedGoalie": ScriptedGoalie,
+    "LearningShooter": "tbsim.controllers.learning.shooter:LearningShooter",
+    "LearningInterceptor": "tbsim.controllers.learning.interceptor:LearningInterceptor",
+    "ScriptedGoalie": "tbsim.controllers.learning.goalie:ScriptedGoalie",
+}
+
+REFEREES = {
+    "tbsim.scenarios.ShootingReferee": "tbsim.scenarios.shooting:ShootingReferee",
+    "tbsim.scenarios.InterceptionReferee": "tbsim.scenarios.interception:InterceptionReferee",
 }
 
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]
-    for name, cls in CONTROL_SYSTEMS.items():
-        register("control", name, cls, aliases=(f"tbsim.controllers.learning.{name}",))
-    for cls in REFEREES:
-        register("object", cls.java_name, cls, aliases=(cls.java_name.rsplit(".", 1)[-1],))
+    for name, target in CONTROL_SYSTEMS.items():
+        register("control", name, lazy(target), aliases=(f"tbsim.controllers.learning.{name}",))
+    for name, target in REFEREES.items():
+        register("object", name, lazy(target), aliases=(name.rsplit(".", 1)[-1],))
