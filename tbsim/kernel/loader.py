@@ -81,6 +81,7 @@ def build_world(
     ctl_options = dict(world.dictionary)
     if options:
         ctl_options.update(options)
+    world.options = dict(ctl_options)
     seed = first_seed
     robot_lines: list[tuple[Any, Any]] = []
     if len(scene.entities) > MAX_OBJECTS:

@@ -40,3 +40,5 @@ class World:
     #: kernel time (ms) of the step being run
     sim_time: int = 0
     bounds: tuple[float, float, float, float] = (-5.0, 5.0, -5.0, 5.0)
+    #: the string options every control system sees: the scene's dictionary plus --set values
+    options: dict[str, str] = field(default_factory=dict)
