@@ -47,3 +47,14 @@ def use(mode: str) -> None:
 def mode() -> str:
     """The math mode in force."""
     return _mode
+
+
+def implementation() -> str:
+    """Which fdlibm the exact mode runs: ``"compiled"`` (the accelerator built on first use) or ``"python"``.
+
+    Importing :mod:`tbsim.jmath.fdlibm` decides it (building the accelerator if needed), so this may
+    take a second the first time on a machine; reports and benchmarks print it.
+    """
+    from tbsim.jmath import fdlibm
+
+    return fdlibm.IMPLEMENTATION

@@ -1,4 +1,4 @@
-"""Java StrictMath's transcendental functions, bit for bit: a pure-Python port of Sun fdlibm 5.3.
+"""Java StrictMath's transcendental functions, bit for bit: Sun fdlibm 5.3, compiled or in Python.
 
 Java's ``Math.atan2``/``acos`` are always fdlibm, ``Math.sin``/``cos`` are fdlibm in the reference
 runs (spec §0.5, stock-teams §2), and ``Random.nextGaussian`` uses StrictMath.log. Python's
@@ -7,8 +7,13 @@ games; these functions do not (they match all of ``spec/fdlibm-vectors.txt``, an
 ``tests/jmath/data/tan-atan-vectors.txt``).
 
 Exported: :func:`sin`, :func:`cos`, :func:`tan`, :func:`atan`, :func:`atan2` (y, x), :func:`acos`,
-:func:`log`, each float -> float. NaN results carry the bits the same operations give in C on this
-machine (on x86-64 the default NaN has its sign bit set, as in the Java reference vectors).
+:func:`log`, each float -> float. They are the compiled accelerator (``_cfdlibm.c``, built on first
+use by :mod:`tbsim.jmath._cbuild` and used only after it reproduces known Java results bit for bit)
+when it is available, else the pure-Python port (:mod:`tbsim.jmath.fdlibm_py`); the two give the
+same bits, the compiled one about ten times faster. :data:`IMPLEMENTATION` says which is in use
+(``"compiled"`` or ``"python"``); ``TBSIM_NO_COMPILED_MATH=1`` forces Python. NaN results carry the
+bits the same operations give in C on this machine (on x86-64 the default NaN has its sign bit set,
+as in the Java reference vectors).
 
 The algorithms and coefficients are those of fdlibm 5.3, Copyright (C) 1993 by Sun Microsystems,
 Inc.: "Developed at SunSoft, a Sun Microsystems, Inc. business. Permission to use, copy, modify,
@@ -17,9 +22,26 @@ and distribute this software is freely granted, provided that this notice is pre
 
 from __future__ import annotations
 
-from tbsim.jmath._inverse import acos, atan, atan2
-from tbsim.jmath._log import log
-from tbsim.jmath._tan import tan
-from tbsim.jmath._trig import cos, sin
+from typing import Callable
 
-__all__ = ["sin", "cos", "tan", "atan", "atan2", "acos", "log"]
+from tbsim.jmath import _cbuild
+
+sin: Callable[[float], float]
+cos: Callable[[float], float]
+tan: Callable[[float], float]
+atan: Callable[[float], float]
+atan2: Callable[[float, float], float]
+acos: Callable[[float], float]
+log: Callable[[float], float]
+
+_compiled = _cbuild.load_compiled()
+if _compiled is not None:
+    sin, cos, tan, atan = _compiled.sin, _compiled.cos, _compiled.tan, _compiled.atan
+    atan2, acos, log = _compiled.atan2, _compiled.acos, _compiled.log
+    IMPLEMENTATION = "compiled"
+else:
+    from tbsim.jmath.fdlibm_py import acos, atan, atan2, cos, log, sin, tan
+
+    IMPLEMENTATION = "python"
+
+__all__ = ["sin", "cos", "tan", "atan", "atan2", "acos", "log", "IMPLEMENTATION"]
