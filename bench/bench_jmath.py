@@ -1,11 +1,14 @@
-"""Per-call cost of tbsim's fdlibm port against the C library (:mod:`math`), and of JavaRandom.
+"""Per-call cost of tbsim's fdlibm, pure Python and compiled, against the C library (:mod:`math`).
 
 Run from the checkout: ``python3 bench/bench_jmath.py [--n N] [--repeat R]``. Argument ranges are
 the simulator's typical ones (spec §0.5): atan2 of y, x in [-3, 3]; sin/cos of angles in [0, 2π]
 and [-π, π]; tan in [0, π] (segment objects take tan(atan(m) + π/2)) and [-π, π]; atan in [-3, 3];
-acos in [-1, 1]; log of nextGaussian's s in (0, 1). Prints nanoseconds per call, loop
-included (the cost of calling a trivial Python function is printed for scale); every case is timed
-once per round for R rounds and its best round counts (robust against other processes).
+acos in [-1, 1]; log of nextGaussian's s in (0, 1). Prints nanoseconds per call, loop included (the
+cost of calling a trivial Python function is printed for scale), for the pure-Python port
+(:mod:`tbsim.jmath.fdlibm_py`), the compiled accelerator when it builds here (see
+:mod:`tbsim.jmath._cbuild`; ``nan`` otherwise) and :mod:`math`; then JavaRandom, which uses whichever
+fdlibm :mod:`tbsim.jmath.fdlibm` exports. Every case is timed once per round for R rounds and its
+best round counts (robust against other processes).
 """
 
 from __future__ import annotations
@@ -21,7 +24,8 @@ from typing import Callable
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from tbsim.jmath import fdlibm  # noqa: E402
+from tbsim import jmath  # noqa: E402
+from tbsim.jmath import _cbuild, fdlibm_py  # noqa: E402
 from tbsim.jrandom import JavaRandom  # noqa: E402
 
 
@@ -69,26 +73,26 @@ def main() -> None:
     ys = [rng.uniform(-3.0, 3.0) for _ in range(n)]
     xs = [rng.uniform(-3.0, 3.0) for _ in range(n)]
 
+    compiled = _cbuild.load_compiled()
+    impls = {"python": fdlibm_py, "math": math}
+    if compiled is not None:
+        impls["compiled"] = compiled
+    data["[-3,3]"] = xs
+
     cases: dict[str, Callable[[], float]] = {
         "call1": lambda: _time_unary(_identity, xs),
         "call2": lambda: _time_binary(_identity, ys, xs),
         "call0": lambda: _time_nullary(tuple, n),
-        "atan2 [-3,3]^2": lambda: _time_binary(fdlibm.atan2, ys, xs),
-        "math.atan2 [-3,3]^2": lambda: _time_binary(math.atan2, ys, xs),
     }
-    for fname in ("sin", "cos"):
-        for rname in ("[0,2pi]", "[-pi,pi]"):
-            cases[f"{fname} {rname}"] = (lambda f, d: lambda: _time_unary(f, d))(getattr(fdlibm, fname), data[rname])
-            cases[f"math.{fname} {rname}"] = (lambda f, d: lambda: _time_unary(f, d))(getattr(math, fname), data[rname])
-    for rname in ("[0,pi]", "[-pi,pi]"):
-        cases[f"tan {rname}"] = partial(_time_unary, fdlibm.tan, data[rname])
-        cases[f"math.tan {rname}"] = partial(_time_unary, math.tan, data[rname])
-    cases["atan [-3,3]"] = partial(_time_unary, fdlibm.atan, xs)
-    cases["math.atan [-3,3]"] = partial(_time_unary, math.atan, xs)
-    cases["acos [-1,1]"] = lambda: _time_unary(fdlibm.acos, data["[-1,1]"])
-    cases["math.acos [-1,1]"] = lambda: _time_unary(math.acos, data["[-1,1]"])
-    cases["log (0,1)"] = lambda: _time_unary(fdlibm.log, data["(0,1)"])
-    cases["math.log (0,1)"] = lambda: _time_unary(math.log, data["(0,1)"])
+    rows = ["atan2 [-3,3]^2"]
+    for impl, mod in impls.items():
+        cases[f"{impl}:atan2 [-3,3]^2"] = partial(_time_binary, mod.atan2, ys, xs)
+    unary = [("sin", "[0,2pi]"), ("sin", "[-pi,pi]"), ("cos", "[0,2pi]"), ("cos", "[-pi,pi]"), ("tan", "[0,pi]"),
+             ("tan", "[-pi,pi]"), ("atan", "[-3,3]"), ("acos", "[-1,1]"), ("log", "(0,1)")]
+    for fname, rname in unary:
+        rows.append(f"{fname} {rname}")
+        for impl, mod in impls.items():
+            cases[f"{impl}:{fname} {rname}"] = partial(_time_unary, getattr(mod, fname), data[rname])
     rnd = JavaRandom(8)
     cases["next_double"] = lambda: _time_nullary(rnd.next_double, n)
     cases["next_gaussian"] = lambda: _time_nullary(rnd.next_gaussian, n)
@@ -103,11 +107,14 @@ def main() -> None:
     print(f"Python {sys.version.split()[0]}; {n} calls per timing, best of {args.repeat} rounds; ns per call, "
           f"loop included (a trivial Python function: {ns['call1']:.0f} ns with 1 argument, "
           f"{ns['call2']:.0f} ns with 2)")
-    print(f"{'function':16s} {'fdlibm':>8s} {'math':>8s} {'ratio':>6s}")
-    for k in ["atan2 [-3,3]^2", "sin [0,2pi]", "sin [-pi,pi]", "cos [0,2pi]", "cos [-pi,pi]", "tan [0,pi]",
-              "tan [-pi,pi]", "atan [-3,3]", "acos [-1,1]", "log (0,1)"]:
-        mine, ref = ns[k], ns["math." + k]
-        print(f"{k:16s} {mine:8.0f} {ref:8.0f} {mine / ref:6.1f}")
+    print(f"compiled fdlibm: {_cbuild.status}")
+    has_c = "compiled" in impls
+    print(f"{'function':16s} {'python':>8s} {'compiled':>8s} {'math':>8s} {'py/math':>7s} {'c/math':>6s} {'py/c':>5s}")
+    for k in rows:
+        py, ref = ns["python:" + k], ns["math:" + k]
+        c = ns["compiled:" + k] if has_c else math.nan
+        print(f"{k:16s} {py:8.0f} {c:8.0f} {ref:8.0f} {py / ref:7.1f} {c / ref:6.1f} {py / c:5.1f}")
+    print(f"JavaRandom below uses the {jmath.implementation()} fdlibm log")
     nd, rr = ns["next_double"], ns["random.random"]
     print(f"{'next_double':16s} {nd:8.0f} {rr:8.0f} {nd / rr:6.1f}   (vs random.random)")
     print(f"{'next_gaussian':16s} {ns['next_gaussian']:8.0f}")
