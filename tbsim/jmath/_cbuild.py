@@ -37,6 +37,8 @@ SOURCES = ("_cfdlibm.c", "_cfdlibm_trig.c", "_cfdlibm_inverse.c")
 #: IEEE double semantics: each operation rounded on its own (no FMA contraction, no x87 excess
 #: precision, no fast-math reassociation). The C source refuses to compile without them.
 CFLAGS = ("-O2", "-fno-fast-math", "-ffp-contract=off", "-fexcess-precision=standard")
+#: Libraries after the source: libm for ldexp/sqrt (the interpreter usually has it loaded anyway).
+LIBS = ("-lm",)
 DISABLE_ENV = "TBSIM_NO_COMPILED_MATH"
 COMPILE_TIMEOUT_S = 120.0
 #: Bump to invalidate every cached build (part of the key).
@@ -198,6 +200,7 @@ def build_key(sources: list[bytes], command: list[str]) -> str:
         sysconfig.get_config_var("EXT_SUFFIX") or "",
         sysconfig.get_platform(),
         "\0".join(command),
+        "\0".join(LIBS),
     ]
     for p in parts:
         h.update(p.encode("utf-8", "surrogateescape") + b"\n")
@@ -214,8 +217,8 @@ def _compile(command: list[str], directory: Path, target: Path) -> None:
     tmp = Path(tmp_name)
     try:
         result = subprocess.run(
-            [*command, str(source), "-o", str(tmp)],
-            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+            [*command, str(source), "-o", str(tmp), *LIBS],
+            stdin=subprocess.DEVNULL, capture_output=True,
             timeout=COMPILE_TIMEOUT_S, check=False,
         )
         if result.returncode != 0:
@@ -271,7 +274,7 @@ def load_compiled() -> ModuleType | None:
             rejected.write_text(problem + "\n", encoding="utf-8")
             status = f"python: compiled module failed its self-test: {problem}"
             return None
-    except Exception as exc:  # any failure at all means: keep the pure-Python port
+    except Exception as exc:  # noqa: BLE001 - any failure at all means: keep the pure-Python port
         status = f"python: {type(exc).__name__}: {exc}"
         return None
     sys.modules.setdefault(MODULE_NAME, module)

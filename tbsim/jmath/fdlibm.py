@@ -22,7 +22,7 @@ and distribute this software is freely granted, provided that this notice is pre
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 from tbsim.jmath import _cbuild
 
@@ -44,4 +44,4 @@ else:
 
     IMPLEMENTATION = "python"
 
-__all__ = ["sin", "cos", "tan", "atan", "atan2", "acos", "log", "IMPLEMENTATION"]
+__all__ = ["IMPLEMENTATION", "acos", "atan", "atan2", "cos", "log", "sin", "tan"]

@@ -14,4 +14,4 @@ from tbsim.jmath._log import log
 from tbsim.jmath._tan import tan
 from tbsim.jmath._trig import cos, sin
 
-__all__ = ["sin", "cos", "tan", "atan", "atan2", "acos", "log"]
+__all__ = ["acos", "atan", "atan2", "cos", "log", "sin", "tan"]

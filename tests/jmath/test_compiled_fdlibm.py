@@ -16,9 +16,9 @@ import stat
 import struct
 import subprocess
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from types import ModuleType, SimpleNamespace
-from typing import Callable
 
 import pytest
 from hypothesis import given, settings
