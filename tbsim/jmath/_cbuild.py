@@ -210,7 +210,11 @@ def build_key(sources: list[bytes], command: list[str]) -> str:
 
 
 def _compile(command: list[str], directory: Path, target: Path) -> None:
-    """Compile into a temporary file beside ``target``, then move it into place atomically."""
+    """Compile into a temporary file beside ``target``, then move it into place atomically.
+
+    Never write the target in place: a process that has it loaded maps that very file, and
+    :func:`os.replace` gives the new build a new inode while the old one lives on for its users.
+    """
     source = Path(__file__).resolve().parent / SOURCES[0]
     fd, tmp_name = tempfile.mkstemp(prefix=".build-", suffix=target.suffix, dir=directory)
     os.close(fd)
@@ -268,7 +272,14 @@ def load_compiled() -> ModuleType | None:
         if not (target.exists() and _is_ours(target)):
             _compile(command, directory, target)
             built = True
-        module = _load(target)
+        try:
+            module = _load(target)
+        except ImportError:
+            if built:
+                raise
+            _compile(command, directory, target)  # a damaged cached file: build it again, once
+            built = True
+            module = _load(target)
         problem = self_test(module)
         if problem is not None:
             rejected.write_text(problem + "\n", encoding="utf-8")

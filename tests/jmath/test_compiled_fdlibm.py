@@ -256,3 +256,19 @@ def test_a_module_failing_its_self_test_is_discarded_and_not_rebuilt(tmp_path: P
     monkeypatch.setattr(_cbuild, "SELF_TEST_VECTORS", tuple(broken))
     assert _cbuild.load_compiled() is None and "self-test" in _cbuild.status
     assert _cbuild.load_compiled() is None and "failed its self-test earlier" in _cbuild.status
+
+
+
+@pytest.mark.skipif(COMPILED is None, reason="no C compiler for a fresh build")
+def test_a_damaged_cached_module_is_rebuilt(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    assert _cbuild.load_compiled() is not None
+    (cached,) = (tmp_path / "tbsim").iterdir()
+    damaged = tmp_path / "damaged"
+    damaged.write_bytes(b"not a shared object")
+    damaged.chmod(0o700)
+    os.replace(damaged, cached)  # a new file: never rewrite one a process may have mapped
+    out = _run("from tbsim import jmath; from tbsim.jmath import _cbuild; print(jmath.implementation()); "
+               "print(_cbuild.status)", XDG_CACHE_HOME=str(tmp_path), TBSIM_NO_COMPILED_MATH="")
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.splitlines()[0] == "compiled" and out.stdout.splitlines()[1].startswith("compiled: built ")
