@@ -22,8 +22,14 @@ id                                 what                                    cap (
 PettingZoo (the ``pettingzoo`` extra): :class:`SoccerParallelEnv` in :mod:`tbsim.envs.team`.
 
 Modules: :mod:`.external` (how actions reach the kernel), :mod:`.session` (one kernel trial),
-:mod:`.scenario` (the paper's scenarios), :mod:`.robot` (any .dsc), :mod:`.soccer_io` (SocSmall
-sensor observations and soccer action sets), :mod:`.team` (PettingZoo), :mod:`.rendering`.
+:mod:`.scenario` (the paper's scenarios), :mod:`.robot` (any .dsc), :mod:`.match` (robots driven
+from outside in a soccer scene), :mod:`.soccer_io` (SocSmall sensor observations and soccer action
+sets), :mod:`.team` (PettingZoo), :mod:`.runners` (multi-agent runner, RL-Glue facade),
+:mod:`.rendering` (rgb_array frames).
+
+The environments drive the unchanged kernel, SocSmallSim and ball physics; a scenario
+environment with the native learner's agent plays exactly the episodes of ``tbsim learn`` with
+the same seed.
 """
 
 from __future__ import annotations
@@ -33,8 +39,8 @@ from typing import Any
 from tbsim.envs.external import Command, ExternalAgent, ExternalControl
 
 __all__ = [
-    "Command",
     "ENV_IDS",
+    "Command",
     "ExternalAgent",
     "ExternalControl",
     "InterceptionEnv",

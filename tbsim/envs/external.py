@@ -29,13 +29,13 @@ from tbsim.errors import TbsimError
 from tbsim.kernel.control import OK, ControlSystem
 
 __all__ = [
-    "Command",
+    "EXTERNAL_CONTROL_NAMES",
     "HOLD",
+    "Command",
     "ExternalAgent",
     "ExternalControl",
     "apply_command",
     "external_learner_class",
-    "EXTERNAL_CONTROL_NAMES",
 ]
 
 #: Names under which :class:`ExternalControl` is registered (the first is canonical).

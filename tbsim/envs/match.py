@@ -25,13 +25,19 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from tbsim.errors import TbsimError
+import numpy as np
 
 from tbsim.envs.external import EXTERNAL_CONTROL_NAMES, HOLD
-from tbsim.envs.session import KernelSession, option_strings, scene_has_referee, with_control
+from tbsim.envs.session import (
+    KernelSession,
+    option_strings,
+    scene_has_referee,
+    with_control,
+)
 from tbsim.envs.soccer_io import SoccerObserver, decode_continuous, decode_discrete
+from tbsim.errors import TbsimError
 
-__all__ = ["SoccerMatch", "side_robots", "agent_names"]
+__all__ = ["SoccerMatch", "agent_names", "side_robots"]
 
 WEST, EAST = "west", "east"
 
@@ -220,11 +226,11 @@ class SoccerMatch:
         info: dict[str, Any] = {"sim_time": s.sim_time, "steps": self.steps,
                                 "sim_steps": sim_steps, "score": self._score_now()}
         if self.referee is not None:
-            info["episode"] = self.referee.episode
+            info["episode_index"] = self.referee.episode
             if self._ended is not None:
                 record = self._ended[0]
-                info.update(episode=record.episode, outcome=record.outcome,
-                            episode_seed=record.episode_seed, episode_return=record.reward)
+                info.update(episode_index=record.episode, outcome=record.outcome,
+                            episode_seed=np.uint64(record.episode_seed), episode_return=record.reward)
         else:
             info["goal"] = goal
         return acc, terminated, truncated, info

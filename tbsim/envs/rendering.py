@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["RENDER_MODES", "RENDER_FPS", "check_render_mode", "render_frame"]
+__all__ = ["RENDER_FPS", "RENDER_MODES", "check_render_mode", "render_frame"]
 
 RENDER_MODES = ["rgb_array"]
 #: SoccerBots' 50 ms step

@@ -19,17 +19,25 @@ environment's generator (games) or go to the next referee episode (scenarios).
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
 
-from tbsim.errors import TbsimError
-
 from tbsim.envs.match import SoccerMatch, agent_names
-from tbsim.envs.rendering import RENDER_FPS, RENDER_MODES, check_render_mode, render_frame
+from tbsim.envs.rendering import (
+    RENDER_FPS,
+    RENDER_MODES,
+    check_render_mode,
+    render_frame,
+)
 from tbsim.envs.session import load_scene
-from tbsim.envs.soccer_io import SOCCER_ACTIONS, continuous_action_space, discrete_action_space
+from tbsim.envs.soccer_io import (
+    SOCCER_ACTIONS,
+    continuous_action_space,
+    discrete_action_space,
+)
+from tbsim.errors import TbsimError
 
 __all__ = ["SoccerRobotEnv", "resolve_agent"]
 
@@ -60,7 +68,7 @@ class SoccerRobotEnv(gym.Env):
     ``options``: scene options as with ``--set``; ``reset(options=...)`` for one episode.
     """
 
-    metadata = {"render_modes": RENDER_MODES, "render_fps": RENDER_FPS}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": RENDER_MODES, "render_fps": RENDER_FPS}
 
     def __init__(self, scene: Any = "robocup", robot: str | int = "west_0", *,
                  continuous: bool = False, mirror: bool = True, max_steps: int | None = None,
@@ -107,7 +115,7 @@ class SoccerRobotEnv(gym.Env):
         obs = m.observations()[self.agent]
         info: dict[str, Any] = {"kernel_seed": kernel_seed, "sim_time": m.session.sim_time}
         if m.referee is not None:
-            info.update(episode=m.referee.episode, episode_seed=m.referee.current_seed)
+            info.update(episode_index=m.referee.episode, episode_seed=np.uint64(m.referee.current_seed))
         return obs, info
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:

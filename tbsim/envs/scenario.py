@@ -25,6 +25,13 @@ referee (the scenario's own rule: 200 for shooting, 600 for interception). The r
 pass ``max_steps=None`` and leave the cap to Gymnasium's ``TimeLimit`` (``max_episode_steps``),
 so there is exactly one truncation either way.
 
+``info``: ``event`` (``"goal"``, ``"miss"``, ``"intercept"`` or None), the referee's
+``outcome`` (``saved``, ``wide``, ``timeout``, ...), ``episode_index`` and ``episode_seed`` (a
+``numpy.uint64``, so vector environments can batch it),
+``sim_time`` (ms), ``steps`` (decisions so far), ``sim_steps`` and ``discount`` (this step), and
+``episode_return`` at an episode's end. The key ``episode`` is left free for Gymnasium's
+``RecordEpisodeStatistics`` and Stable-Baselines3's ``Monitor``.
+
 Decision interval ``k`` (SMDP, spec §1.3): one ``step`` runs ``k`` simulation steps (fewer at
 an episode end) and returns the rewards discounted by ``gamma`` (the scenario's, 0.93 unless
 given); ``info["discount"]`` is ``gamma**steps``, the factor an SMDP learner bootstraps with.
@@ -34,16 +41,19 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from math import pi
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from tbsim.errors import TbsimError
-
 from tbsim.envs.external import Command
-from tbsim.envs.rendering import RENDER_FPS, RENDER_MODES, check_render_mode, render_frame
+from tbsim.envs.rendering import (
+    RENDER_FPS,
+    RENDER_MODES,
+    check_render_mode,
+    render_frame,
+)
 from tbsim.envs.session import (
     KernelSession,
     external_learner_name,
@@ -52,8 +62,9 @@ from tbsim.envs.session import (
     resolve_control,
     with_control,
 )
+from tbsim.errors import TbsimError
 
-__all__ = ["LearningScenarioEnv", "ShootingEnv", "InterceptionEnv", "SCENARIO_DEFAULT"]
+__all__ = ["SCENARIO_DEFAULT", "InterceptionEnv", "LearningScenarioEnv", "ShootingEnv"]
 
 #: ``max_steps`` default: the scenario's own cap (the .dsc ``max_steps``, else the referee's)
 SCENARIO_DEFAULT = "scenario"
@@ -92,7 +103,7 @@ class LearningScenarioEnv(gym.Env):
     ``randomise_launch=true``, ...); ``reset(options=...)`` takes the same keys for one episode.
     """
 
-    metadata = {"render_modes": RENDER_MODES, "render_fps": RENDER_FPS}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": RENDER_MODES, "render_fps": RENDER_FPS}
     default_scene = ""
 
     def __init__(self, scene: Any = None, *, continuous: bool = False,
@@ -267,7 +278,7 @@ class LearningScenarioEnv(gym.Env):
         assert s is not None
         referee = s.referee
         if record is None:
-            return {"episode": referee.episode, "episode_seed": referee.current_seed,
+            return {"episode_index": referee.episode, "episode_seed": np.uint64(referee.current_seed),
                     "sim_time": s.sim_time, "steps": self._episode_steps, "event": None,
                     "outcome": None}
         outcome = record.outcome
@@ -277,7 +288,7 @@ class LearningScenarioEnv(gym.Env):
             event = outcome
         else:
             event = "miss"
-        return {"episode": record.episode, "episode_seed": record.episode_seed,
+        return {"episode_index": record.episode, "episode_seed": np.uint64(record.episode_seed),
                 "sim_time": s.sim_time, "steps": self._episode_steps, "event": event,
                 "outcome": outcome, "episode_return": record.reward}
 

@@ -15,9 +15,12 @@ from collections.abc import Mapping
 from typing import Any
 
 from tbsim import jmath
+from tbsim.envs.external import (
+    EXTERNAL_CONTROL_NAMES,
+    ExternalControl,
+    external_learner_class,
+)
 from tbsim.errors import TbsimError
-
-from tbsim.envs.external import EXTERNAL_CONTROL_NAMES, ExternalControl, external_learner_class
 
 __all__ = [
     "KernelSession",

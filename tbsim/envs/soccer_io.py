@@ -43,7 +43,6 @@ import numpy as np
 from gymnasium import spaces
 
 from tbsim import jmath as jm
-
 from tbsim.envs.external import Command
 
 __all__ = [

@@ -28,19 +28,23 @@ generator seeded by ``s``.
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from tbsim.errors import TbsimError
-
 from tbsim.envs.external import EXTERNAL_CONTROL_NAMES
 from tbsim.envs.match import SoccerMatch, agent_names, side_robots
-from tbsim.envs.rendering import RENDER_FPS, RENDER_MODES, check_render_mode, render_frame
+from tbsim.envs.rendering import (
+    RENDER_FPS,
+    RENDER_MODES,
+    check_render_mode,
+    render_frame,
+)
 from tbsim.envs.session import load_scene
 from tbsim.envs.soccer_io import continuous_action_space, discrete_action_space
+from tbsim.errors import TbsimError
 
 __all__ = ["SoccerParallelEnv", "choose_agents"]
 
@@ -74,7 +78,7 @@ def choose_agents(scene: Any, west: int | None, east: int | None,
 class SoccerParallelEnv(ParallelEnv):
     """Team play in a .dsc: the chosen robots are agents, the others play their own code."""
 
-    metadata = {"name": "tbsim_soccer_v0", "render_modes": RENDER_MODES,
+    metadata: ClassVar[dict[str, Any]] = {"name": "tbsim_soccer_v0", "render_modes": RENDER_MODES,
                 "render_fps": RENDER_FPS, "is_parallelizable": True}
 
     def __init__(self, scene: Any = "robocup", west: int | None = None, east: int | None = None,

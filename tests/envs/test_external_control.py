@@ -10,8 +10,7 @@ from tbsim.envs.external import Command
 
 
 def test_external_control_applies_commands_and_kicks_only_when_possible():
-    from tbsim.envs.session import KernelSession, with_control
-    from tbsim.envs.session import load_scene
+    from tbsim.envs.session import KernelSession, load_scene, with_control
 
     scene = load_scene("robocup")
     scene = with_control(scene, {6: "ExternalControl"})  # west_0

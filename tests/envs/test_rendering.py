@@ -9,7 +9,7 @@ import pytest
 
 pytest.importorskip("gymnasium")
 
-from tbsim.errors import TbsimError  # noqa: E402
+from tbsim.errors import TbsimError
 
 
 def test_rgb_array_frames():

@@ -4,17 +4,16 @@ from __future__ import annotations
 
 import warnings
 
-import numpy as np
 import pytest
 
 gym = pytest.importorskip("gymnasium")
-from gymnasium.utils.env_checker import check_env  # noqa: E402
+from gymnasium.utils.env_checker import check_env
 
-import tbsim.envs  # noqa: E402,F401
-from tbsim.envs import SoccerRobotEnv  # noqa: E402
-from tbsim.envs.soccer_io import SOCCER_ACTIONS  # noqa: E402
-from tbsim.errors import TbsimError  # noqa: E402
-from tbsim.scenarios.placement import launch_ball, place_ball  # noqa: E402
+import tbsim.envs  # noqa: F401
+from tbsim.envs import SoccerRobotEnv
+from tbsim.envs.soccer_io import SOCCER_ACTIONS
+from tbsim.errors import TbsimError
+from tbsim.scenarios.placement import launch_ball, place_ball
 
 
 @pytest.mark.parametrize("env_id", ["tbsim/SoccerRobot-v0", "tbsim/SoccerRobotContinuous-v0"])
@@ -83,7 +82,7 @@ def test_goal_rewards_by_side():
         launch_ball(ball, 0.5, 0.0)  # into the East goal: West scores
         rewards = []
         for _ in range(5):
-            _, r, te, tr, info = env.step(0)
+            _, r, _te, _tr, info = env.step(0)
             rewards.append(r)
         assert rewards.count(0.0) == 4 and sum(rewards) == sign
         assert info["score"] == (1, 0)
@@ -133,7 +132,7 @@ def test_referee_scene_gives_the_scenarios_episodes():
             break
     assert te and info["outcome"] == "intercept" and r == 0.0
     _, info = env.reset()
-    assert info["episode"] == 1
+    assert info["episode_index"] == 1
 
 
 def test_bad_robot_names():

@@ -9,21 +9,22 @@ import numpy as np
 import pytest
 
 gym = pytest.importorskip("gymnasium")
-from gymnasium.utils.env_checker import check_env  # noqa: E402
+from gymnasium.utils.env_checker import check_env
 
-import tbsim.envs  # noqa: E402,F401  (registers the ids)
-from tbsim.envs import InterceptionEnv, ShootingEnv  # noqa: E402
-from tbsim.errors import TbsimError  # noqa: E402
-from tbsim.learning import run_episode  # noqa: E402
+import tbsim.envs  # noqa: F401  (registers the ids)
+from tbsim.envs import InterceptionEnv, ShootingEnv
+from tbsim.errors import TbsimError
+from tbsim.learning import run_episode
 
 SCENARIO_IDS = ["tbsim/Shooting-v0", "tbsim/ShootingContinuous-v0", "tbsim/Interception-v0",
                 "tbsim/InterceptionContinuous-v0", "tbsim/Intercept-v0"]
 
 
 def native_returns(scenario: str, seed: int, episodes: int, **options: str) -> list[float]:
+    from tbsim.envs.session import scene_path
     from tbsim.experiments.runner import RunSpec, execute_run
 
-    spec = RunSpec(scenario=f"descriptions/{scenario}.dsc", run=0, seed=seed, episodes=episodes,
+    spec = RunSpec(scenario=scene_path(scenario), run=0, seed=seed, episodes=episodes,
                    save_weights=False, options=tuple(options.items()))
     return list(execute_run(spec).returns)
 
@@ -129,7 +130,7 @@ def test_observations_are_the_native_controllers():
     rng = np.random.default_rng(0)
     for _ in range(60):
         obs_before = obs
-        obs, r, te, tr, _ = env.step(int(rng.integers(11)))
+        obs, _r, te, tr, _ = env.step(int(rng.integers(11)))
         agent = env.controller.agent
         assert agent.last_observation == obs_before.tolist()
         if te or tr:
@@ -139,9 +140,9 @@ def test_observations_are_the_native_controllers():
 
 def test_decision_interval_sums_rewards_like_the_native_controller():
     env = ShootingEnv(decision_interval=3)
-    obs, _ = env.reset(seed=4)
+    env.reset(seed=4)
     _, r1, *_ = env.step(9)
-    obs, r2, te, tr, info = env.step(9)
+    _obs, r2, _te, _tr, info = env.step(9)
     assert info["sim_steps"] == 3
     g = env.gamma
     assert r1 == pytest.approx(-(1 + g + g * g))
@@ -182,11 +183,11 @@ def test_reset_mid_episode_starts_the_next_native_episode():
     for _ in range(5):
         env.step(0)
     obs, info = env.reset()  # abandon episode 0
-    assert info["episode"] == 1
+    assert info["episode_index"] == 1
     fresh = ShootingEnv()
     fresh.reset(seed=3)
     obs0, info0 = fresh.reset()  # episode 0 never stepped: episode 1 too
-    assert info0["episode"] == 1 and np.array_equal(obs, obs0)
+    assert info0["episode_index"] == 1 and np.array_equal(obs, obs0)
 
 
 def test_reset_options_override_the_start_for_one_episode():
@@ -242,7 +243,7 @@ def test_time_cap_truncates_once():
     env = InterceptionEnv(continuous=True, max_steps=7)
     env.reset(seed=0)
     for k in range(7):
-        _, r, te, tr, info = env.step(np.array([1.0, 0.0], dtype=np.float32))  # stand still
+        _, _r, te, tr, info = env.step(np.array([1.0, 0.0], dtype=np.float32))  # stand still
     assert (te, tr, info["outcome"], info["event"]) == (False, True, "timeout", None)
     limited = gym.make("tbsim/Interception-v0", max_episode_steps=7)
     limited.reset(seed=0)
@@ -273,3 +274,19 @@ def test_math_modes_coexist():
     fast_env = ShootingEnv(max_steps=30, math="fast")
     rollout(fast_env, 5, [9] * 40)
     assert rollout(ShootingEnv(max_steps=30), 5, [9] * 40) == exact
+
+
+def test_standard_wrappers_and_vector_envs():
+    env = gym.wrappers.RecordEpisodeStatistics(gym.make("tbsim/Interception-v0"))
+    env.reset(seed=0)
+    while True:
+        _, _, te, tr, info = env.step(5)
+        if te or tr:
+            break
+    assert info["episode"]["l"] == info["steps"] and info["event"] == "intercept"
+    vec = gym.make_vec("tbsim/Shooting-v0", num_envs=2, vectorization_mode="sync")
+    obs, _ = vec.reset(seed=[1, 2])
+    assert obs.shape == (2, 4) and not np.array_equal(obs[0], obs[1])
+    for _ in range(30):
+        obs, _r, te, tr, _ = vec.step(np.array([9, 9]))
+    assert obs.shape == (2, 4)

@@ -3,15 +3,15 @@
 from __future__ import annotations
 
 import warnings
+from pathlib import Path
 
-import numpy as np
 import pytest
 
 pytest.importorskip("pettingzoo")
-from pettingzoo.test import parallel_api_test  # noqa: E402
+from pettingzoo.test import parallel_api_test
 
-from tbsim.envs.team import SoccerParallelEnv  # noqa: E402
-from tbsim.errors import TbsimError  # noqa: E402
+from tbsim.envs.team import SoccerParallelEnv
+from tbsim.errors import TbsimError
 
 
 @pytest.mark.parametrize("kwargs", [
@@ -41,7 +41,7 @@ def test_agents_and_spaces():
 def test_an_external_control_line_makes_an_agent(tmp_path):
     from tbsim.envs.session import scene_path
 
-    text = open(scene_path("robocup"), encoding="latin-1").read()
+    text = Path(scene_path("robocup")).read_text(encoding="latin-1")
     text = text.replace("SocSmallSim SchemaDemo\n\t .5", "SocSmallSim ExternalControl\n\t .5", 1)
     path = tmp_path / "one_external.dsc"
     path.write_text(text, encoding="latin-1")
@@ -53,7 +53,7 @@ def test_episode_end_empties_agents():
     env = SoccerParallelEnv(west=1, east=1, max_steps=5)
     env.reset(seed=0)
     for k in range(5):
-        obs, rew, term, trunc, info = env.step({a: 0 for a in env.agents})
+        _obs, _rew, term, trunc, _info = env.step({a: 0 for a in env.agents})
     assert all(trunc.values()) and not any(term.values()) and env.agents == []
     with pytest.raises(TbsimError, match="reset"):
         env.step({})
