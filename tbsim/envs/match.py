@@ -22,7 +22,7 @@ Seeding: ``build(seed)`` is the kernel seed; a game episode is fixed by it.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -70,7 +70,8 @@ class SoccerMatch:
                  mirror: bool = True, options: Mapping[str, Any] | None = None,
                  math: str = "exact", decision_interval: int = 1, gamma: float = 1.0,
                  max_steps: int | None = None, terminate_on_goal: bool = False,
-                 reward_goal: float = 1.0, reward_concede: float = -1.0) -> None:
+                 reward_goal: float = 1.0, reward_concede: float = -1.0,
+                 paths: Sequence[str] = ()) -> None:
         if int(decision_interval) < 1:
             raise ValueError("decision_interval must be at least 1")
         if max_steps is not None and int(max_steps) < 1:
@@ -87,6 +88,7 @@ class SoccerMatch:
         self.reward_goal = float(reward_goal)
         self.reward_concede = float(reward_concede)
         self.options = option_strings(options)
+        self.paths = tuple(paths)
         self._scene = with_control(scene, {i: EXTERNAL_CONTROL_NAMES[0]
                                            for i in self.agents.values()})
         self.session: KernelSession | None = None
@@ -104,14 +106,15 @@ class SoccerMatch:
             self.session.close()
         opts = dict(self.options)
         opts.update(option_strings(extra))
-        referee_scene = scene_has_referee(self.scene)
+        referee_scene = scene_has_referee(self.scene, self.paths)
         if referee_scene:
             opts.update({"episodes": "0", "first_episode": str(episode),
                          "decision_interval": str(self.decision_interval)})
             if self.max_steps is not None:
                 opts["max_steps"] = str(self.max_steps)
         timeout = 0 if referee_scene else None
-        s = KernelSession(self._scene, seed=seed, options=opts, math=self.math, timeout=timeout)
+        s = KernelSession(self._scene, seed=seed, options=opts, math=self.math, timeout=timeout,
+                          paths=self.paths)
         self.session = s
         self.seed = seed
         self.referee = find_referee(s.world)

@@ -18,7 +18,7 @@ environment's generator (games) or go to the next referee episode (scenarios).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any, ClassVar
 
 import gymnasium as gym
@@ -66,6 +66,7 @@ class SoccerRobotEnv(gym.Env):
     ``max_steps``: a cap in decisions (None: the game's length / the scenario's cap).
     ``gamma``: discount of the per-step rewards summed over ``decision_interval`` steps.
     ``options``: scene options as with ``--set``; ``reset(options=...)`` for one episode.
+    ``paths``: directories of team modules, as ``tbsim run --path``.
     """
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": RENDER_MODES, "render_fps": RENDER_FPS}
@@ -75,7 +76,8 @@ class SoccerRobotEnv(gym.Env):
                  decision_interval: int = 1, gamma: float = 1.0, terminate_on_goal: bool = False,
                  reward_goal: float = 1.0, reward_concede: float = -1.0,
                  options: Mapping[str, Any] | None = None, math: str = "exact",
-                 render_mode: str | None = None, render_width: int = 480) -> None:
+                 paths: Sequence[str] = (), render_mode: str | None = None,
+                 render_width: int = 480) -> None:
         check_render_mode(render_mode)
         self.render_mode = render_mode
         self.render_width = int(render_width)
@@ -85,7 +87,8 @@ class SoccerRobotEnv(gym.Env):
                                  mirror=mirror, options=options, math=math,
                                  decision_interval=decision_interval, gamma=gamma,
                                  max_steps=max_steps, terminate_on_goal=terminate_on_goal,
-                                 reward_goal=reward_goal, reward_concede=reward_concede)
+                                 reward_goal=reward_goal, reward_concede=reward_concede,
+                                 paths=paths)
         self.match.build(0)  # a probe world fixes the observation layout
         observer = self.match.observers[self.agent]
         self.observation_space = observer.space

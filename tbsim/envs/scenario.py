@@ -39,7 +39,7 @@ given); ``info["discount"]`` is ``gamma**steps``, the factor an SMDP learner boo
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from math import pi
 from typing import Any, ClassVar
 
@@ -74,7 +74,7 @@ NO_CAP = 10**9
 _DROPPED = ("save_weights", "load_weights", "learner", "episodes", "first_episode")
 
 
-def _learning_robot(scene: Any) -> tuple[int, str, type]:
+def _learning_robot(scene: Any, paths: Sequence[str]) -> tuple[int, str, type]:
     """(entity index, control name, class) of the scene's one native learning controller."""
     from tbsim.controllers.learning.base import LearningControlSystem
     from tbsim.dsc import RobotEntity
@@ -82,7 +82,7 @@ def _learning_robot(scene: Any) -> tuple[int, str, type]:
     found = []
     for index, e in enumerate(scene.entities):
         if isinstance(e, RobotEntity):
-            cls = resolve_control(e.control_class)
+            cls = resolve_control(e.control_class, paths)
             if isinstance(cls, type) and issubclass(cls, LearningControlSystem):
                 found.append((index, e.control_class, cls))
     if len(found) != 1:
@@ -101,6 +101,7 @@ class LearningScenarioEnv(gym.Env):
     the ball; the interception set is ``{(δ_k/π, 1)}``), ``speed`` a fraction of 0.3 m/s, and
     ``kick`` > 0 kicks when the ball is in the kicker. ``options`` are scenario/learner options as with ``--set`` (``goalie=patrol``,
     ``randomise_launch=true``, ...); ``reset(options=...)`` takes the same keys for one episode.
+    ``paths``: directories of team modules, as ``tbsim run --path``.
     """
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": RENDER_MODES, "render_fps": RENDER_FPS}
@@ -109,22 +110,23 @@ class LearningScenarioEnv(gym.Env):
     def __init__(self, scene: Any = None, *, continuous: bool = False,
                  max_steps: int | str | None = SCENARIO_DEFAULT, decision_interval: int = 1,
                  gamma: float | None = None, options: Mapping[str, Any] | None = None,
-                 math: str = "exact", render_mode: str | None = None,
-                 render_width: int = 480) -> None:
+                 math: str = "exact", paths: Sequence[str] = (),
+                 render_mode: str | None = None, render_width: int = 480) -> None:
         check_render_mode(render_mode)
         self.render_mode = render_mode
         self.render_width = int(render_width)
         self.continuous = bool(continuous)
+        self.paths = tuple(paths)
         self.math = math
         if int(decision_interval) < 1:
             raise ValueError("decision_interval must be at least 1")
         self.decision_interval = int(decision_interval)
         scene = load_scene(scene if scene is not None else self.default_scene)
-        index, native_name, native = _learning_robot(scene)
+        index, native_name, native = _learning_robot(scene, self.paths)
         self.robot_index = index
         self.native_class = native
         self.scene = scene
-        self._scene = with_control(scene, {index: external_learner_name(native_name)})
+        self._scene = with_control(scene, {index: external_learner_name(native_name, self.paths)})
         opts = {k: v for k, v in option_strings(options).items() if k not in _DROPPED}
         if gamma is not None:
             opts["gamma"] = str(float(gamma))
@@ -171,7 +173,8 @@ class LearningScenarioEnv(gym.Env):
         opts = dict(self._options)
         opts.update({k: v for k, v in option_strings(extra).items() if k not in _DROPPED})
         opts["first_episode"] = str(first_episode)
-        session = KernelSession(self._scene, seed=seed, options=opts, math=self.math, timeout=0)
+        session = KernelSession(self._scene, seed=seed, options=opts, math=self.math, timeout=0,
+                                paths=self.paths)
         from tbsim.scenarios import find_referee
 
         referee = find_referee(session.world)

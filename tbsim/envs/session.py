@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 from tbsim import jmath
@@ -34,53 +34,58 @@ __all__ = [
     "with_control",
 ]
 
-_REGISTRY: Any = None
+_REGISTRIES: dict[tuple[str, ...], Any] = {}
 
 
-def env_registry() -> Any:
-    """The process's registry (built-ins and plugins, built once) plus the external controls."""
-    global _REGISTRY
-    if _REGISTRY is None:
+def env_registry(paths: Sequence[str] = ()) -> Any:
+    """The registry the environments build worlds with: built-ins and plugins, ``--path``
+    directories ``paths`` (as ``tbsim run --path``), plus the external controls. Built once
+    per ``paths`` and process."""
+    key = tuple(os.fspath(p) for p in paths)
+    registry = _REGISTRIES.get(key)
+    if registry is None:
         from tbsim.plugins import build_registry
 
-        registry = build_registry()
+        registry = build_registry(paths=key)
         registry.set_origin("tbsim.envs")
         registry.register("control", EXTERNAL_CONTROL_NAMES[0], ExternalControl,
                           aliases=EXTERNAL_CONTROL_NAMES[1:])
         registry.set_origin("<api>")
-        _REGISTRY = registry
-    return _REGISTRY
+        _REGISTRIES[key] = registry
+    return registry
 
 
-def resolve_control(name: str) -> Any:
-    """The class a .dsc control name stands for (None if no plugin registers it); lazily
-    registered classes (:class:`tbsim.plugins.lazy`) are imported."""
-    factory = env_registry().lookup("control", name)
-    resolve = getattr(factory, "resolve", None)
+def _resolved(factory: Any) -> Any:
+    resolve = getattr(factory, "resolve", None)  # tbsim.plugins.lazy
     return resolve() if callable(resolve) else factory
 
 
-def scene_has_referee(scene: Any) -> bool:
+def resolve_control(name: str, paths: Sequence[str] = ()) -> Any:
+    """The class a .dsc control name stands for (None if no plugin registers it); lazily
+    registered classes (:class:`tbsim.plugins.lazy`) are imported."""
+    return _resolved(env_registry(paths).lookup("control", name))
+
+
+def scene_has_referee(scene: Any, paths: Sequence[str] = ()) -> bool:
     """Whether the scene has an episode referee object (a learning scenario)."""
     from tbsim.dsc import ObjectEntity
 
-    registry = env_registry()
+    registry = env_registry(paths)
     for e in scene.entities:
         if isinstance(e, ObjectEntity):
-            factory = registry.lookup("object", e.class_name)
-            resolve = getattr(factory, "resolve", None)
-            cls = resolve() if callable(resolve) else factory
+            cls = _resolved(registry.lookup("object", e.class_name))
             if getattr(cls, "is_episode_referee", False):
                 return True
     return False
 
 
-def external_learner_name(native_name: str) -> str:
+def external_learner_name(native_name: str, paths: Sequence[str] = ()) -> str:
     """Register (once) and name the external subclass of the learning controller ``native_name``."""
-    registry = env_registry()
+    registry = env_registry(paths)
     name = f"tbsim.envs.External[{native_name}]"
     if registry.lookup("control", name) is None:
-        registry.register("control", name, external_learner_class(resolve_control(native_name)))
+        registry.register("control", name,
+                          external_learner_class(resolve_control(native_name, paths)))
     return name
 
 
@@ -131,11 +136,11 @@ class KernelSession:
     """One kernel trial of ``scene``: built like a native run, stepped one step at a time."""
 
     def __init__(self, scene: Any, *, seed: int, options: Mapping[str, str], math: str,
-                 timeout: int | None) -> None:
+                 timeout: int | None, paths: Sequence[str] = ()) -> None:
         from tbsim.kernel import Kernel
 
         self.math = math
-        self.kernel = Kernel(scene, registry=env_registry(), math=math, seed=seed,
+        self.kernel = Kernel(scene, registry=env_registry(paths), math=math, seed=seed,
                              timeout=timeout, trials=1, options=options)
         self.world = self.kernel.start_trial()
         self.ended = False

@@ -17,7 +17,7 @@ observes through its own SocSmall sensors (:class:`tbsim.envs.soccer_io.SoccerOb
 for East so both sides attack +x) and acts with the soccer action sets there. Rewards are per team
 (+``reward_goal`` to the scorers, ``reward_concede`` to the others); the game's end or
 ``max_steps`` truncates every agent, ``terminate_on_goal`` terminates them at a goal; then
-``agents`` is empty. ``state()`` is the whole field in field axes (ball, every robot's position
+``agents`` is empty; ``paths`` are team directories as with ``tbsim run --path``. ``state()`` is the whole field in field axes (ball, every robot's position
 and heading), for centralised critics.
 
 Seeding: ``reset(seed=s)`` plays the game of kernel seed ``s`` (``tbsim run --seed s`` with the
@@ -27,7 +27,7 @@ generator seeded by ``s``.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from typing import Any, ClassVar
 
 import numpy as np
@@ -86,8 +86,8 @@ class SoccerParallelEnv(ParallelEnv):
                  mirror: bool = True, max_steps: int | None = None, decision_interval: int = 1,
                  gamma: float = 1.0, terminate_on_goal: bool = False, reward_goal: float = 1.0,
                  reward_concede: float = -1.0, options: Mapping[str, Any] | None = None,
-                 math: str = "exact", render_mode: str | None = None,
-                 render_width: int = 480) -> None:
+                 math: str = "exact", paths: Sequence[str] = (),
+                 render_mode: str | None = None, render_width: int = 480) -> None:
         check_render_mode(render_mode)
         self.render_mode = render_mode
         self.render_width = int(render_width)
@@ -97,7 +97,8 @@ class SoccerParallelEnv(ParallelEnv):
                                  options=options, math=math,
                                  decision_interval=decision_interval, gamma=gamma,
                                  max_steps=max_steps, terminate_on_goal=terminate_on_goal,
-                                 reward_goal=reward_goal, reward_concede=reward_concede)
+                                 reward_goal=reward_goal, reward_concede=reward_concede,
+                                 paths=paths)
         self.possible_agents = list(chosen)
         self.agents: list[str] = []
         self.match.build(0)  # a probe world fixes the observation layouts

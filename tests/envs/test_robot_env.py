@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import warnings
+from pathlib import Path
 
 import pytest
 
@@ -140,3 +141,24 @@ def test_bad_robot_names():
         SoccerRobotEnv("robocup", "west_7")
     with pytest.raises(TbsimError, match="not a robot line"):
         SoccerRobotEnv("robocup", 0)
+
+
+def test_teams_from_a_path_directory(tmp_path):
+    from tbsim.envs.session import scene_path
+
+    (tmp_path / "Spinner.py").write_text(
+        "from tbsim.kernel.control import OK, ControlSystem\n\n"
+        "class Spinner(ControlSystem):\n"
+        "    robot_kind = 'SocSmall'\n\n"
+        "    def step(self):\n"
+        "        self.robot.set_steer_heading(-1, self.robot.st + 1.0)\n"
+        "        self.robot.set_speed(-1, 0.0)\n"
+        "        return OK\n", encoding="utf-8")
+    text = Path(scene_path("robocup")).read_text(encoding="latin-1")
+    scene = tmp_path / "spin.dsc"
+    scene.write_text(text.replace("SchemaDemo", "Spinner"), encoding="latin-1")
+    with pytest.raises(TbsimError, match="Spinner"):
+        SoccerRobotEnv(str(scene)).reset(seed=0)
+    env = SoccerRobotEnv(str(scene), paths=[str(tmp_path)], max_steps=3)
+    env.reset(seed=0)
+    assert [type(c).__name__ for c in env.world.controllers][5:] == ["Spinner"] * 5
