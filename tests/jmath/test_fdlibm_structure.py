@@ -11,7 +11,8 @@ from fractions import Fraction
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from tbsim.jmath import _inverse, _rem_pio2_large, _trig, fdlibm
+from tbsim.jmath import _inverse, _rem_pio2_large, _trig
+from tbsim.jmath import fdlibm_py as fdlibm  # the pure-Python port whose fast paths these check
 from tbsim.jmath._bits import from_words, high_word, high_word_bound
 
 finite = st.floats(allow_nan=False, allow_infinity=False)

@@ -10,7 +10,8 @@ import struct
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from tbsim.jmath import _tan, _trig, fdlibm
+from tbsim.jmath import _tan, _trig
+from tbsim.jmath import fdlibm_py as fdlibm  # the pure-Python port whose fast paths these check
 from tbsim.jmath._bits import from_bits, high_word, to_bits
 
 finite = st.floats(allow_nan=False, allow_infinity=False)
