@@ -78,7 +78,7 @@ def _print_result(args: argparse.Namespace, result) -> None:  # type: ignore[no-
                 print(
                     f"trial {trial.trial + 1}: West {rep['west']} - {rep['east']} East "
                     f"({trial.steps} steps, {trial.sim_time_ms} ms simulated, seed {result.seed}, "
-                    f"{result.math} math)"
+                    f"{result.math} math{_impl(result.math)})"
                 )
             else:
                 print(f"trial {trial.trial + 1}: {trial.steps} steps, {trial.sim_time_ms} ms simulated")
@@ -92,3 +92,11 @@ def _print_result(args: argparse.Namespace, result) -> None:  # type: ignore[no-
 
                 print(f"  picked up {counts('picked_up')}; delivered {counts('delivered')}; "
                       f"remaining {counts('remaining')}")
+
+
+def _impl(math: str) -> str:
+    if math != "exact":
+        return ""
+    from tbsim import jmath
+
+    return ", compiled fdlibm" if jmath.implementation() == "compiled" else ", pure-Python fdlibm"
