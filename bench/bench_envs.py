@@ -106,7 +106,8 @@ def scenario_rows(name: str, env_id: str, cls, episodes: int, repeats: int, seed
     print(f"  {name:12s} native            {n / t:10,.0f} decisions/s   ({n} decisions, "
           f"{episodes} episodes)")
     direct = cls()
-    t, (n2, returns) = cpu(lambda: env_run(direct, seed, episodes, direct.make_agent(seed)), repeats)
+    t, (n2, returns) = cpu(lambda: env_run(direct, seed, episodes, direct.make_agent(seed)),
+                           repeats)
     same = "same episodes" if returns == native_returns else "DIFFERENT EPISODES"
     print(f"  {name:12s} env               {n2 / t:10,.0f} decisions/s   ({same})")
     made = gym.make(env_id)

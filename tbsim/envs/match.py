@@ -233,7 +233,8 @@ class SoccerMatch:
             if self._ended is not None:
                 record = self._ended[0]
                 info.update(episode_index=record.episode, outcome=record.outcome,
-                            episode_seed=np.uint64(record.episode_seed), episode_return=record.reward)
+                            episode_seed=np.uint64(record.episode_seed),
+                            episode_return=record.reward)
         else:
             info["goal"] = goal
         return acc, terminated, truncated, info

@@ -118,7 +118,8 @@ class SoccerRobotEnv(gym.Env):
         obs = m.observations()[self.agent]
         info: dict[str, Any] = {"kernel_seed": kernel_seed, "sim_time": m.session.sim_time}
         if m.referee is not None:
-            info.update(episode_index=m.referee.episode, episode_seed=np.uint64(m.referee.current_seed))
+            info.update(episode_index=m.referee.episode,
+                        episode_seed=np.uint64(m.referee.current_seed))
         return obs, info
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:

@@ -5,7 +5,8 @@
 :class:`ShootingEnv` and :class:`InterceptionEnv` are it with the shipped scenario files.
 
 How it stays the native scenario. The learning robot keeps its native controller class, only
-subclassed so that its agent is the environment (:func:`tbsim.envs.external.external_learner_class`):
+subclassed so that its agent is the environment
+(:func:`tbsim.envs.external.external_learner_class`):
 
 * observations are that controller's own ``observe()`` — the paper's four state variables from
   the scenario's adapter, clipped to the tile coder's ranges;
@@ -99,8 +100,9 @@ class LearningScenarioEnv(gym.Env):
     ``Box([-1, 0(, -1)], [1, 1(, 1)])`` = ``[heading, speed]`` (plus ``kick`` for shooting):
     ``heading × π`` is the steering heading relative to the bearing robot → ball (0 drives at
     the ball; the interception set is ``{(δ_k/π, 1)}``), ``speed`` a fraction of 0.3 m/s, and
-    ``kick`` > 0 kicks when the ball is in the kicker. ``options`` are scenario/learner options as with ``--set`` (``goalie=patrol``,
-    ``randomise_launch=true``, ...); ``reset(options=...)`` takes the same keys for one episode.
+    ``kick`` > 0 kicks when the ball is in the kicker. ``options`` are scenario/learner options
+    as with ``--set`` (``goalie=patrol``, ``randomise_launch=true``, ...); ``reset(options=...)``
+    takes the same keys for one episode.
     ``paths``: directories of team modules, as ``tbsim run --path``.
     """
 
@@ -146,7 +148,8 @@ class LearningScenarioEnv(gym.Env):
         space = ctrl.adapter.space
         self.state_names = tuple(space.names)
         self.actions_deg = tuple(ctrl.adapter.actions_deg)
-        self.max_steps = None if int(probe.referee.max_steps) >= NO_CAP else int(probe.referee.max_steps)
+        cap = int(probe.referee.max_steps)
+        self.max_steps = None if cap >= NO_CAP else cap
         self.gamma = float(ctrl.settings.gamma)
         self.scenario = probe.referee.scenario
         probe.close()
@@ -169,7 +172,8 @@ class LearningScenarioEnv(gym.Env):
         self._episode_steps = 0
 
     # -- building ----------------------------------------------------------------------------
-    def _build(self, seed: int, first_episode: int, extra: Mapping[str, Any] | None) -> KernelSession:
+    def _build(self, seed: int, first_episode: int,
+               extra: Mapping[str, Any] | None) -> KernelSession:
         opts = dict(self._options)
         opts.update({k: v for k, v in option_strings(extra).items() if k not in _DROPPED})
         opts["first_episode"] = str(first_episode)
@@ -281,7 +285,8 @@ class LearningScenarioEnv(gym.Env):
         assert s is not None
         referee = s.referee
         if record is None:
-            return {"episode_index": referee.episode, "episode_seed": np.uint64(referee.current_seed),
+            return {"episode_index": referee.episode,
+                    "episode_seed": np.uint64(referee.current_seed),
                     "sim_time": s.sim_time, "steps": self._episode_steps, "event": None,
                     "outcome": None}
         outcome = record.outcome

@@ -17,8 +17,9 @@ observes through its own SocSmall sensors (:class:`tbsim.envs.soccer_io.SoccerOb
 for East so both sides attack +x) and acts with the soccer action sets there. Rewards are per team
 (+``reward_goal`` to the scorers, ``reward_concede`` to the others); the game's end or
 ``max_steps`` truncates every agent, ``terminate_on_goal`` terminates them at a goal; then
-``agents`` is empty; ``paths`` are team directories as with ``tbsim run --path``. ``state()`` is the whole field in field axes (ball, every robot's position
-and heading), for centralised critics.
+``agents`` is empty. ``paths`` are team directories, as with ``tbsim run --path``. ``state()``
+is the whole field in field axes (ball, every robot's position and heading), for centralised
+critics.
 
 Seeding: ``reset(seed=s)`` plays the game of kernel seed ``s`` (``tbsim run --seed s`` with the
 learners' robot lines driven from outside); later ``reset()`` calls draw their seeds from a
@@ -58,7 +59,8 @@ def choose_agents(scene: Any, west: int | None, east: int | None,
     if agents is not None:
         for a in agents:
             if a not in names:
-                raise TbsimError(f"{scene.path}: no robot {a!r}; the robots are " + ", ".join(names))
+                raise TbsimError(f"{scene.path}: no robot {a!r}; the robots are "
+                                 + ", ".join(names))
             chosen.add(a)
     else:
         for side, count in (("west", west), ("east", east)):

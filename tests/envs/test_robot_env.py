@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.util
 import warnings
 from pathlib import Path
 
@@ -19,11 +20,11 @@ from tbsim.scenarios.placement import launch_ball, place_ball
 
 @pytest.mark.parametrize("env_id", ["tbsim/SoccerRobot-v0", "tbsim/SoccerRobotContinuous-v0"])
 def test_check_env(env_id):
-    pytest.importorskip("PIL")
-    env = gym.make(env_id, max_steps=50, render_mode="rgb_array")
+    pillow = importlib.util.find_spec("PIL") is not None
+    env = gym.make(env_id, max_steps=50, render_mode="rgb_array" if pillow else None)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        check_env(env.unwrapped)
+        check_env(env.unwrapped, skip_render_check=not pillow)
 
 
 def test_check_env_in_a_scenario_scene():

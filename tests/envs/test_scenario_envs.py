@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.util
 import warnings
 from math import pi
 
@@ -93,11 +94,12 @@ def test_registered_ids_and_time_limits():
 
 @pytest.mark.parametrize("env_id", SCENARIO_IDS)
 def test_check_env(env_id):
-    pytest.importorskip("PIL")
-    env = gym.make(env_id, render_mode="rgb_array")
+    # without Pillow (the images extra) everything but rendering is checked
+    pillow = importlib.util.find_spec("PIL") is not None
+    env = gym.make(env_id, render_mode="rgb_array" if pillow else None)
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # no checker warning either
-        check_env(env.unwrapped)
+        check_env(env.unwrapped, skip_render_check=not pillow)
     env.close()
 
 

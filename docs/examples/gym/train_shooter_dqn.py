@@ -60,7 +60,8 @@ def main() -> None:
                    args.eval_episodes, seed)
     rnd = evaluate(eval_env, lambda obs: eval_env.action_space.sample(), args.eval_episodes, seed)
     print(f"{args.eval_episodes} evaluation episodes: greedy DQN mean return {dqn[0]:.1f}, "
-          f"goals {dqn[1]:.1%}; random kick directions mean return {rnd[0]:.1f}, goals {rnd[1]:.1%}")
+          f"goals {dqn[1]:.1%}; random kick directions mean return {rnd[0]:.1f}, "
+          f"goals {rnd[1]:.1%}")
     print("(with the tracking goalie most of the gain is aiming and kicking sooner, not scoring)")
 
 
