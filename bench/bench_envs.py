@@ -127,50 +127,65 @@ def scenario_rows(name: str, env_id: str, cls, episodes: int, repeats: int, seed
 
 # -- games ---------------------------------------------------------------------------------------
 
-def native_game(steps: int, seed: int) -> int:
+def native_game(steps: int, seed: int):
+    """A function that plays ``steps`` steps of the stock game (scene loaded beforehand)."""
     from tbsim import dsc
     from tbsim.envs.session import env_registry
     from tbsim.kernel import Kernel
 
-    kernel = Kernel(dsc.load(scene_path("robocup")), registry=env_registry(), seed=seed)
-    kernel.start_trial()
-    kernel.run_trial(max_steps=steps)
-    return steps
+    scene = dsc.load(scene_path("robocup"))
+    registry = env_registry()
+
+    def play() -> int:
+        kernel = Kernel(scene, registry=registry, seed=seed)
+        kernel.start_trial()
+        kernel.run_trial(max_steps=steps)
+        return steps
+
+    return play
 
 
-def robot_env_game(steps: int, seed: int) -> int:
+def robot_env_game(steps: int, seed: int):
     from tbsim.envs import SoccerRobotEnv
 
     env = SoccerRobotEnv("robocup", "west_1", max_steps=steps)
     acts = sampled(env.action_space, steps, seed)
-    env.reset(seed=seed)
-    for a in acts:
-        env.step(a)
-    return steps
+
+    def play() -> int:
+        env.reset(seed=seed)
+        for a in acts:
+            env.step(a)
+        return steps
+
+    return play
 
 
-def team_env_game(steps: int, seed: int, west: int | None, east: int | None) -> int:
+def team_env_game(steps: int, seed: int, west: int | None, east: int | None):
     from tbsim.envs.team import SoccerParallelEnv
 
     env = SoccerParallelEnv("robocup", west=west, east=east, max_steps=steps)
     acts = {a: sampled(env.action_space(a), steps, seed) for a in env.possible_agents}
-    env.reset(seed=seed)
-    k = 0
-    while env.agents:
-        env.step({a: acts[a][k] for a in env.agents})
-        k += 1
-    return steps
+
+    def play() -> int:
+        env.reset(seed=seed)
+        k = 0
+        while env.agents:
+            env.step({a: acts[a][k] for a in env.agents})
+            k += 1
+        return steps
+
+    return play
 
 
 def game_rows(steps: int, repeats: int, seed: int, teams: bool) -> None:
     rows = [
-        ("native game (10 stock robots)", lambda: native_game(steps, seed)),
-        ("SoccerRobotEnv, 1 learner + 9 stock", lambda: robot_env_game(steps, seed)),
+        ("native game (10 stock robots)", native_game(steps, seed)),
+        ("SoccerRobotEnv, 1 learner + 9 stock", robot_env_game(steps, seed)),
     ]
     if teams:
         rows += [
-            ("SoccerParallelEnv, 2 learners + 8 stock", lambda: team_env_game(steps, seed, 2, 0)),
-            ("SoccerParallelEnv, 10 learners", lambda: team_env_game(steps, seed, None, None)),
+            ("SoccerParallelEnv, 2 learners + 8 stock", team_env_game(steps, seed, 2, 0)),
+            ("SoccerParallelEnv, 10 learners", team_env_game(steps, seed, None, None)),
         ]
     for label, fn in rows:
         t, n = cpu(fn, repeats)
