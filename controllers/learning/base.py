@@ -84,7 +84,7 @@ class LearningControlSystem(ControlSystem):
         self.settings: LearnerSettings = read_settings(self.options, type(self).__name__,
                                                        self.DEFAULT_ALPHA)
         self.adapter = self.make_adapter()
-        self.agent = self._obtain_agent()
+        self.agent = self.obtain_agent()
         self._gamma = self.agent.gamma
         self._k = self.settings.decision_interval
         self._episode: int | None = None
@@ -102,7 +102,9 @@ class LearningControlSystem(ControlSystem):
             "tbsim_version": tbsim.__version__,
         }
 
-    def _obtain_agent(self) -> Any:
+    def obtain_agent(self) -> Any:
+        """The agent this controller acts with. Override to supply your own (the Gymnasium
+        environments do); the default reuses the process's learner store or builds a new one."""
         s = self.settings
         name = s.learner or f"{type(self).__name__}@{self.robot.id}"
         self.learner_name = name
@@ -112,12 +114,14 @@ class LearningControlSystem(ControlSystem):
         if stored is not None and stored.signature == signature:
             agent = stored.agent
         else:
-            agent = self._load_agent(s.load_weights) if s.load_weights else self._new_agent(s)
+            agent = self._load_agent(s.load_weights) if s.load_weights else self.new_agent(s)
             store.put(name, store.StoredLearner(agent, signature, type(self).__name__))
         agent.set_learning(s.learning)
         return agent
 
-    def _new_agent(self, s: LearnerSettings) -> Any:
+    def new_agent(self, s: LearnerSettings) -> Any:
+        """A fresh agent exactly as the native path builds it (tile-coder seed stream 1, agent
+        seed stream 2 of the control system's seed), so other front ends can reproduce a run."""
         coder = self.adapter.space.coder(s.tilings, s.offsets, derived_seed(self.seed, 1))
         kwargs: dict[str, Any] = dict(
             gamma=s.gamma,

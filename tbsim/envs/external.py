@@ -169,7 +169,7 @@ def external_learner_class(native: type) -> type:
     if cls is not None:
         return cls
 
-    def _obtain_agent(self: Any) -> ExternalAgent:
+    def obtain_agent(self: Any) -> ExternalAgent:
         # replaces the native learner store: no weights, decisions from the environment
         self.learner_name = f"external:{type(self).__name__}@{self.robot.id}"
         return ExternalAgent(self.settings.gamma)
@@ -189,7 +189,7 @@ def external_learner_class(native: type) -> type:
         """A fresh agent exactly as the native controller would build it here (same tile
         offsets, same exploration seed): learning through the environment with it reproduces
         the native run of the same seed."""
-        return self._new_agent(self.settings)
+        return self.new_agent(self.settings)
 
     cls = type(
         f"External{native.__name__}",
@@ -200,7 +200,7 @@ def external_learner_class(native: type) -> type:
             "command": None,
             "command_relative": True,
             "native_class": native,
-            "_obtain_agent": _obtain_agent,
+            "obtain_agent": obtain_agent,
             "act": act,
             "make_native_agent": make_native_agent,
         },
