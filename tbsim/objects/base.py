@@ -37,6 +37,8 @@ class SimulatedObject:
     #: True when the closest point is "towards the centre, length max(0, dist − radius)", so
     #: physics loops may compute it inline from ``x``, ``y``, ``radius``
     circular = False
+    #: True when the closest point is the vector to the centre (balls, attractors)
+    centre_closest = False
     #: True when ``step`` does something; the kernel skips the step of static objects.
     has_dynamics = False
     #: Java class name, for messages.

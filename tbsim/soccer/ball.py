@@ -43,6 +43,7 @@ class GolfBallSim(SimulatedObject):
     is_pushable = True
     is_pickupable = True
     has_dynamics = True
+    centre_closest = True
     java_name = "EDU.gatech.cc.is.simulation.GolfBallSim"
     noisy = False
 

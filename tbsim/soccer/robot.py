@@ -19,10 +19,11 @@ from typing import TYPE_CHECKING
 
 from tbsim import jmath as jm
 from tbsim.communication import Transceiver
-from tbsim.geometry.units import PI2, best_turn_rad, clip_rad
+from tbsim.geometry.units import PI, PI2, clip_rad
 from tbsim.geometry.vec2 import Vec2
 from tbsim.objects.base import SimulatedObject
 from tbsim.objects.robot import RobotCommon
+from tbsim.soccer.ball import PLAY
 from tbsim.soccer.sensors import SocSmallSensors
 
 if TYPE_CHECKING:
@@ -86,7 +87,9 @@ class SocSmallSim(SocSmallSensors, RobotCommon, SimulatedObject):
         self.trail: list[tuple[float, float]] = []
         self._init_sensors()
         # cache of the velocity/move rebuilt from (steer, speed, dt): see step()
-        self._vkey = None
+        self._vkey_version = -1
+        self._vkey_speed = 0.0
+        self._vkey_dt = -1
 
     def _aim_steer_at_goal(self) -> None:
         """steer = Vec2(goal) − position: x = gx − px, y = 0.0 − py, t = atan2, r = sqrt."""
@@ -136,9 +139,23 @@ class SocSmallSim(SocSmallSensors, RobotCommon, SimulatedObject):
                 )
         self.time += dt_ms
         dt = dt_ms / 1000.0
-        # Turn, rate-limited.
+        # Turn, rate-limited: Units.BestTurnRad written out (it is on every robot's step).
         st = self.st
-        sturn = best_turn_rad(st, self.desired_heading)
+        start = st
+        while start >= PI2:
+            start -= PI2
+        while start < 0:
+            start += PI2
+        finish = self.desired_heading
+        while finish >= PI2:
+            finish -= PI2
+        while finish < 0:
+            finish += PI2
+        sturn = finish - start
+        if sturn > PI:
+            sturn -= PI2
+        elif sturn < -PI:
+            sturn += PI2
         lim = MAX_STEER * dt
         if sturn > lim:
             sturn = lim
@@ -150,8 +167,12 @@ class SocSmallSim(SocSmallSensors, RobotCommon, SimulatedObject):
             self._steer_synced = True
         # Velocity = Vec2(steer.x, steer.y).setr(base · desired); mv = Vec2(v).setr(|v|·dt).
         s = self.base_speed * self.desired_speed
-        key = (self._steer_version, s if s != 0.0 else repr(s), dt_ms)  # keeps -0.0 apart
-        if key == self._vkey:
+        if (
+            self._steer_version == self._vkey_version
+            and s == self._vkey_speed
+            and dt_ms == self._vkey_dt
+            and (s != 0.0 or copysign(1.0, s) == copysign(1.0, self._vkey_speed))  # -0.0 apart
+        ):
             vx, vy, vt, vr, mvx, mvy = self._vcache
         else:
             vt = jm.atan2(self.sy, self.sx)
@@ -166,7 +187,9 @@ class SocSmallSim(SocSmallSensors, RobotCommon, SimulatedObject):
                 mr = sqrt(vx * vx + vy * vy) * dt
                 mvy = mr * jm.sin(mt)
                 mvx = mr * jm.cos(mt)
-            self._vkey = key
+            self._vkey_version = self._steer_version
+            self._vkey_speed = s
+            self._vkey_dt = dt_ms
             self._vcache = (vx, vy, vt, vr, mvx, mvy)
         # Walls, per axis: zero that component of both the velocity and the move.
         x = self.x
@@ -214,14 +237,20 @@ class SocSmallSim(SocSmallSensors, RobotCommon, SimulatedObject):
                 self.y = ppy
         # Push what is in reach of the tentative position (for the ball: its centre).
         for o in self._pushables:
-            if o.closest_dist(ppx, ppy) < RADIUS:
-                c = o.closest_point(ppx, ppy)
-                c.setr(RADIUS - c.r)
-                v = Vec2.raw(vx, vy, vt, vr)
-                v.sett(c.t)
-                o.push(c, v)
+            if o.centre_closest:  # the ball: closest point is its centre (inlined)
+                dx = o.x - ppx
+                dy = o.y - ppy
+                if not sqrt(dx * dx + dy * dy) < RADIUS:
+                    continue
+            elif not o.closest_dist(ppx, ppy) < RADIUS:
+                continue
+            c = o.closest_point(ppx, ppy)
+            c.setr(RADIUS - c.r)
+            v = Vec2.raw(vx, vy, vt, vr)
+            v.sett(c.t)
+            o.push(c, v)
         # After a goal: teleport to the kick-off or receive spot, steer at the opponents' goal.
-        if not ball.play_ball():
+        if ball.state != PLAY:  # ball.play_ball(), inlined
             self.trail.clear()
             kick_off = ball.east_kick_off() if self.east else ball.west_kick_off()
             sx, sy = (KICKOFF_SPOTS if kick_off else RECEIVE_SPOTS)[self.num]
