@@ -67,6 +67,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except TbsimError as exc:
         print(exc.format(), file=sys.stderr)
         return exc.exit_status
+    except OSError as exc:  # an output or input path the user gave that cannot be used
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("tbsim: interrupted", file=sys.stderr)
         return 130

@@ -74,7 +74,10 @@ class SvgCanvas:
 
     def write(self, path: str) -> None:
         directory = os.path.dirname(os.path.abspath(path))
-        fd, tmp = tempfile.mkstemp(prefix=".tbsim-", suffix=".svg", dir=directory)
+        try:
+            fd, tmp = tempfile.mkstemp(prefix=".tbsim-", suffix=".svg", dir=directory)
+        except OSError as exc:  # report the file the user named, not the temporary one
+            raise OSError(exc.errno, exc.strerror, path) from exc
         try:
             with os.fdopen(fd, "w", encoding="utf-8") as f:
                 f.write(self.to_string())

@@ -68,3 +68,13 @@ def test_bad_input_gets_a_positioned_error_and_status_2(tmp_path):
     zero.write_text("timestep 0\ntimeout 100\n")
     proc = tbsim("run", zero)
     assert proc.returncode == 2 and "timestep" in proc.stderr
+
+
+def test_unwritable_output_is_an_error_not_a_traceback(tmp_path):
+    proc = tbsim("snapshot", STOCK, tmp_path / "no" / "such" / "dir" / "x.svg")
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert "x.svg" in proc.stderr and "No such file" in proc.stderr
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    proc = tbsim("run", STOCK, "--timeout", "100", "--frames", blocker / "frames")
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
