@@ -258,22 +258,6 @@ class SimpleN150Sim(N150Sensors, RobotCommon, SimulatedObject):
             h = clip_rad(h + PI)
         self._sett_steer(h)
 
-    def set_speed(self, t: int, speed: float) -> None:
-        """Speed as a fraction of the base speed, clamped to [0, 1]."""
-        if speed > 1.0:
-            speed = 1.0
-        elif speed < 0:
-            speed = 0.0
-        self.desired_speed = speed
-
-    def set_base_speed(self, speed: float) -> None:
-        """Base speed in m/s, clamped to [0, MAX_TRANSLATION]."""
-        if speed > MAX_TRANSLATION:
-            speed = MAX_TRANSLATION
-        elif speed < 0:
-            speed = 0.0
-        self.base_speed = speed
-
     def set_turret_heading(self, t: int, heading: float) -> None:
         """Turn the turret towards ``heading`` (it never reverses)."""
         self.desired_turret_heading = clip_rad(heading)

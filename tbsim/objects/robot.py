@@ -1,4 +1,4 @@
-"""What every simulated robot shares: identity, clock, dictionary, display string, radio.
+"""What every simulated robot shares: identity, clock, dictionary, display string, speed, radio.
 
 TeamBots' robot classes all implement ``SimpleInterface`` and (most) ``Transceiver``; the soccer
 and forage robots mix this in so the plumbing exists once. A robot keeps ``time`` (its own clock,
@@ -54,6 +54,24 @@ class RobotCommon:
 
     def quit(self) -> None:
         """Does nothing (as in TeamBots)."""
+
+    # -- speed -------------------------------------------------------------------------------
+    def set_speed(self, t: int, speed: float) -> None:
+        """Speed as a fraction of the base speed, clipped to [0, 1] (no reverse; NaN passes)."""
+        if speed > 1.0:
+            speed = 1.0
+        elif speed < 0:
+            speed = 0.0
+        self.desired_speed = speed
+
+    def set_base_speed(self, speed: float) -> None:
+        """Base speed in m/s, clipped to [0, the robot's MAX_TRANSLATION]."""
+        top = self.MAX_TRANSLATION  # type: ignore[attr-defined]
+        if speed > top:
+            speed = top
+        elif speed < 0:
+            speed = 0.0
+        self.base_speed = speed
 
     # -- communication ---------------------------------------------------------------------
     def broadcast(self, message: Message) -> None:

@@ -271,22 +271,6 @@ class SocSmallSim(SocSmallSensors, RobotCommon, SimulatedObject):
         self._sett_steer(clip_rad(heading))
         self._steer_synced = True
 
-    def set_speed(self, t: int, speed: float) -> None:
-        """Speed as a fraction of the base speed, clipped to [0, 1] (no reverse)."""
-        if speed > 1.0:
-            speed = 1.0
-        elif speed < 0:
-            speed = 0.0
-        self.desired_speed = speed
-
-    def set_base_speed(self, speed: float) -> None:
-        """Base speed in m/s, clipped to [0, MAX_TRANSLATION]."""
-        if speed > MAX_TRANSLATION:
-            speed = MAX_TRANSLATION
-        elif speed < 0:
-            speed = 0.0
-        self.base_speed = speed
-
     def kick(self, t: int) -> None:
         """Kick the ball at 0.5 m/s along the heading. Like TeamBots, this does NOT check can_kick."""
         st = self.st
