@@ -53,7 +53,19 @@ class LearningControlSystem(ControlSystem):
         raise NotImplementedError
 
     def observe(self, advance: bool = True) -> list[float]:
-        """The current observation (and any per-step quantities :meth:`act` needs)."""
+        """The observation of the current state: the scenario's state variables, clipped to the
+        tile coder's ranges.
+
+        Public API (the Gymnasium environments and :meth:`episode_end` rely on it):
+
+        * ``advance=True`` (the controller's own call, once per step before :meth:`act`) also
+          moves any observation history on (interception's one-step ball-position history) and
+          caches the per-step quantities :meth:`act` needs;
+        * ``advance=False`` is *pure*: it changes nothing in the controller, its adapter or the
+          world, and returns exactly the values (bit for bit) that the next ``observe()`` will
+          return if the world does not move in between — so it can be called after a kernel step
+          (or in a referee observer) to see what the controller will see on its next step.
+        """
         raise NotImplementedError
 
     def act(self) -> None:

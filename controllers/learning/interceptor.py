@@ -32,7 +32,8 @@ class LearningInterceptor(LearningControlSystem):
 
     def observe(self, advance: bool = True) -> list[float]:
         obs, bearing = self.adapter.observe(self.referee.dt, advance)
-        self._bearing = bearing
+        if advance:  # what act() needs this step; advance=False stays pure
+            self._bearing = bearing
         return obs
 
     def act(self) -> None:

@@ -50,8 +50,9 @@ class LearningShooter(LearningControlSystem):
     def observe(self, advance: bool = True) -> list[float]:
         a = self.adapter
         rb, bg, bk = a.vectors()
-        self._ball = rb
-        self._bearing = jm.atan2(bg[1], bg[0])
+        if advance:  # what act() needs this step; advance=False stays pure
+            self._ball = rb
+            self._bearing = jm.atan2(bg[1], bg[0])
         return shooting_observation(bg, bk, a.sign)
 
     def act(self) -> None:
