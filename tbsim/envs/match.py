@@ -134,7 +134,7 @@ class SoccerMatch:
 
     def _on_episode_end(self, record: Any) -> None:
         # observed before the referee places the next episode
-        self._ended = (record, self.referee.last_reward, self._observe_all())
+        self._ended = (record, record.last_reward, self._observe_all())
 
     def warm_up(self) -> None:
         """Run the referee's warm-up steps (robots hold still) until play starts."""

@@ -203,7 +203,7 @@ class LearningScenarioEnv(gym.Env):
         s = self._session
         assert s is not None
         obs = s.controller.observe(advance=False)
-        self._ended = (record, s.referee.last_reward, obs)
+        self._ended = (record, record.last_reward, obs)
 
     # -- the Gymnasium API ---------------------------------------------------------------------
     def reset(self, *, seed: int | None = None,

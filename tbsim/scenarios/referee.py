@@ -61,9 +61,14 @@ def episode_seed(referee_seed: int, episode: int) -> int:
 
 @dataclass(frozen=True)
 class EpisodeRecord:
-    """What one episode gave: its undiscounted return, length and how it ended."""
+    """What one episode gave: its undiscounted return, length and how it ended.
+
+    ``last_reward`` is the reward of the episode's last transition (the terminal reward, or the
+    step reward at the time cap): what the listeners' ``episode_end`` received, and what
+    :attr:`EpisodeReferee.last_reward` holds while the observers run."""
 
     episode: int
+    #: the undiscounted return (sum of every transition's reward, ``last_reward`` included)
     reward: float
     #: simulation steps (50 ms) of play, warm-up excluded; = agent decisions at decision_interval 1
     steps: int
@@ -71,6 +76,8 @@ class EpisodeRecord:
     #: True for a true terminal (goal, miss, interception), False for the time cap
     terminal: bool
     episode_seed: int
+    #: reward of the last transition (terminal reward, or the step reward at the time cap)
+    last_reward: float
 
     def as_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -152,7 +159,12 @@ class EpisodeReferee(SimulatedObject):
             self.listeners.append(listener)
 
     def add_observer(self, callback: Callable[[EpisodeRecord], None]) -> None:
-        """``callback(record)`` after every episode (progress bars, result files, checkpoints)."""
+        """``callback(record)`` after every episode (progress bars, result files, checkpoints).
+
+        Observers run inside the referee's step, after the listeners' ``episode_end`` and
+        *before* the next episode is placed: the world is still in the episode's final state
+        (the Gymnasium environments observe the terminal state there). ``record.last_reward``
+        is the last transition's reward."""
         self.observers.append(callback)
 
     @property
@@ -235,7 +247,7 @@ class EpisodeReferee(SimulatedObject):
         for listener in self.listeners:
             listener.episode_end(self, reward, truncated)
         record = EpisodeRecord(self.episode, self.ret, self.steps, outcome, not truncated,
-                               self.current_seed)
+                               self.current_seed, last_reward=reward)
         self.records.append(record)
         for callback in self.observers:
             callback(record)
