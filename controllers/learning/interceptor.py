@@ -25,7 +25,7 @@ class LearningInterceptor(LearningControlSystem):
 
     def warmup(self) -> None:
         """The launch step: remember where the ball is, stand still."""
-        if self._episode is None:
+        if self._episode != self.referee.episode:  # a new episode, also after a skipped one
             self.adapter.reset()
         self.adapter.remember()
         self.hold()

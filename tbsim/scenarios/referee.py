@@ -241,6 +241,24 @@ class EpisodeReferee(SimulatedObject):
         if self.phase != FINISHED:
             self.maintain_rules()
 
+    def skip_to_next_episode(self) -> None:
+        """Abandon the current episode and place the next one, between two kernel steps.
+
+        No record is written and no listener or observer is called: episode ``e`` simply
+        stops, and episode ``e + 1`` is placed with its usual seed (:func:`episode_seed`), as
+        the referee places it after a normal end — so it is the episode a run resumed at
+        ``e + 1`` plays. The Gymnasium environments call it for a mid-episode ``reset()`` or a
+        ``TimeLimit`` truncation instead of rebuilding the world. Learners get no
+        ``episode_end`` for the abandoned episode; their next step starts episode ``e + 1``.
+        """
+        if self.phase == WAITING:
+            raise TbsimError("skip_to_next_episode() before the trial started: no episode yet")
+        if self.phase == FINISHED:
+            raise TbsimError("skip_to_next_episode() after the last episode: the run is over")
+        self._next_episode()
+        if self.phase != FINISHED:
+            self.maintain_rules()  # as the referee's step does after placing an episode
+
     def _finish(self, outcome: str, reward: float, truncated: bool) -> None:
         self.ret += reward
         self.last_reward = reward

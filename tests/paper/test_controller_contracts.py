@@ -73,3 +73,45 @@ def test_records_carry_the_terminal_reward(path, options) -> None:  # type: igno
     if path == SHOOTING and options:
         assert all(r.outcome == "timeout" and r.last_reward == -1.0 and r.reward == -3.0
                    for r in recs)
+
+
+def _placed_state(world):  # type: ignore[no-untyped-def]
+    """The physical state an episode start sets (positions, headings, velocities, ball clocks)."""
+    out = []
+    for r in world.robots:
+        out.append((r.x, r.y, r.vx, r.vy, r.vr, r.vt, r.sx, r.sy, r.sr, r.st,
+                    r.desired_heading, r.desired_speed))
+    b = world.ball
+    out.append((b.x, b.y, b.vx, b.vy, b.vr, b.vt, b.state, b.shotclock, b.avg,
+                b.rando.next_double()))
+    return out
+
+
+@pytest.mark.parametrize("path, steps", [(SHOOTING, 0), (SHOOTING, 23), (INTERCEPTION, 1),
+                                         (INTERCEPTION, 57)])
+def test_skip_places_the_next_episode_as_a_resumed_run(path, steps) -> None:  # type: ignore[no-untyped-def]
+    from tbsim.scenarios import episode_seed
+
+    kernel, world, ref = start(path, 4, episodes=0, learning="false")
+    heard: list[object] = []
+    ref.add_observer(heard.append)
+    for _ in range(steps):
+        kernel.step()
+    assert ref.episode == 0 and not heard
+    ref.skip_to_next_episode()
+    assert ref.episode == 1 and ref.current_seed == episode_seed(ref.seed, 1)
+    assert ref.records == [] and heard == [] and ref.steps == 0 and ref.ret == 0.0
+    assert ref.phase == ("warmup" if path == INTERCEPTION else "play")
+    _, world2, ref2 = start(path, 4, episodes=0, learning="false", first_episode=1)
+    assert (ref2.episode, ref2.current_seed, ref2.phase) == (1, ref.current_seed, ref.phase)
+    assert _placed_state(world) == _placed_state(world2)
+
+
+def test_skip_needs_a_running_episode() -> None:
+    from tbsim.errors import TbsimError
+
+    kernel, world, ref = start(SHOOTING, 1, episodes=1, max_steps=2, learning="false")
+    ref.skip_to_next_episode()  # episode 0 abandoned: episode 1 is past the limit
+    assert ref.finished and ref.records == []
+    with pytest.raises(TbsimError, match="over"):
+        ref.skip_to_next_episode()
