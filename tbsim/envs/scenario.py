@@ -18,8 +18,10 @@ subclassed so that its agent is the environment
 Seeding. ``reset(seed=s)`` builds the kernel with seed ``s`` (the native run's seed) and plays
 its episodes 0, 1, 2, … on the following ``reset()`` calls. Same seed ⇒ same episodes, and the
 same actions give the same observations and rewards. A reset before the end of an episode (a
-``TimeLimit`` truncation, or the user's) rebuilds the world at the next episode, which is what the
-native run would do on resume (bit-identical, see :mod:`tbsim.experiments.runner`).
+``TimeLimit`` truncation, or the user's) abandons it and places the next episode in the same world
+(:meth:`EpisodeReferee.skip_to_next_episode`): the episode a native run resumed there plays,
+bit-identical to rebuilding the world (tested). Options given to ``reset`` still rebuild the world,
+since the scenario reads them when it is built.
 
 Time limit. Built directly, the environment truncates at ``max_steps`` decisions through the
 referee (the scenario's own rule: 200 for shooting, 600 for interception). The registered ids
@@ -216,8 +218,10 @@ class LearningScenarioEnv(gym.Env):
         elif self._session is None:
             self._kernel_seed = int(self.np_random.integers(0, 2**31 - 1))
             self._start_session(0, extra)
-        elif not self._fresh or extra != self._episode_options:
+        elif extra != self._episode_options:  # options are read when the world is built
             self._start_session(self._session.referee.episode + 1, extra)
+        elif not self._fresh:  # mid-episode (a TimeLimit truncation, or the user's reset)
+            self._session.referee.skip_to_next_episode()
         s = self._session
         assert s is not None
         ctrl = s.controller
