@@ -5,6 +5,11 @@ paper's four state variables, clipped to the tile coder's ranges (spec ``learnin
 §1.4, §6.3), and owns the action set in physical units. Angles use :mod:`tbsim.jmath`, so exact
 mode stays reproducible across platforms.
 
+The same variables *before clipping* (spec §6.3: "the raw values go in ``info``") come from
+:func:`shooting_state` / :func:`interception_state` and the adapters' ``raw_state`` methods;
+clipping them with :meth:`StateSpace.clip` gives the observation bit for bit (wrapped angles are
+already in [−π, π) and are never clipped).
+
 Shooting (all from the ball, field frame, angles from the attacking direction):
 
 ====  =======================  =====  =======================
@@ -50,7 +55,9 @@ __all__ = [
     "ShootingAdapter",
     "InterceptionAdapter",
     "shooting_observation",
+    "shooting_state",
     "interception_observation",
+    "interception_state",
     "wrap_pi",
 ]
 
@@ -70,6 +77,12 @@ class StateSpace:
     def coder(self, tilings: int, offsets: str, seed: int) -> GridTileCoder:
         return GridTileCoder(self.lows, self.highs, self.tiles, tilings, wrap=self.wrap,
                              offsets=offsets, seed=seed)
+
+    def clip(self, values: list[float]) -> list[float]:
+        """Raw state variables clipped to the bounds, as observations are (wrapped dimensions
+        pass unchanged: their values are already wrapped into range)."""
+        return [v if w else _clip(v, lo, hi)
+                for v, lo, hi, w in zip(values, self.lows, self.highs, self.wrap)]
 
 
 SHOOTING_SPACE = StateSpace(
@@ -105,35 +118,53 @@ def _clip(v: float, lo: float, hi: float) -> float:
     return lo if v < lo else hi if v > hi else v
 
 
-def shooting_observation(ball_goal: tuple[float, float], ball_goalie: tuple[float, float],
-                         sign: float) -> list[float]:
-    """The four shooting variables from the vectors ball → goal centre and ball → goalie centre
-    (field axes); ``sign`` is +1 when attacking the East goal (angles are measured from there)."""
+def shooting_state(ball_goal: tuple[float, float], ball_goalie: tuple[float, float],
+                   sign: float) -> list[float]:
+    """The four shooting variables, unclipped (distances in m, angles in (−π, π]), from the
+    vectors ball → goal centre and ball → goalie centre (field axes); ``sign`` is +1 when
+    attacking the East goal (angles are measured from there)."""
     gx, gy = ball_goal
     kx, ky = ball_goalie
-    half = pi / 2
     return [
-        _clip(sqrt(gx * gx + gy * gy), 0.0, 1.5),
-        _clip(sqrt(kx * kx + ky * ky), 0.0, 1.5),
-        _clip(jm.atan2(sign * gy, sign * gx), -half, half),
-        _clip(jm.atan2(sign * ky, sign * kx), -half, half),
+        sqrt(gx * gx + gy * gy),
+        sqrt(kx * kx + ky * ky),
+        jm.atan2(sign * gy, sign * gx),
+        jm.atan2(sign * ky, sign * kx),
     ]
 
 
-def interception_observation(ball_player: tuple[float, float], ball_motion: tuple[float, float],
-                             dt: float, last_heading: float) -> tuple[list[float], float]:
-    """The four interception variables from the vector ball → player and the ball's displacement
-    over the last step (``dt`` seconds); returns them and the heading to keep for a ball at rest."""
+def shooting_observation(ball_goal: tuple[float, float], ball_goalie: tuple[float, float],
+                         sign: float) -> list[float]:
+    """The four shooting variables (:func:`shooting_state`) clipped to the tile coder's ranges."""
+    d_goal, d_goalie, a_goal, a_goalie = shooting_state(ball_goal, ball_goalie, sign)
+    half = pi / 2
+    return [
+        _clip(d_goal, 0.0, 1.5),
+        _clip(d_goalie, 0.0, 1.5),
+        _clip(a_goal, -half, half),
+        _clip(a_goalie, -half, half),
+    ]
+
+
+def interception_state(ball_player: tuple[float, float], ball_motion: tuple[float, float],
+                       dt: float, last_heading: float) -> tuple[list[float], float]:
+    """The four interception variables, unclipped (distance in m, speed in m/s, angles wrapped
+    into [−π, π)), from the vector ball → player and the ball's displacement over the last step
+    (``dt`` seconds); returns them and the heading to keep for a ball at rest."""
     px, py = ball_player
     mx, my = ball_motion
     moved = sqrt(mx * mx + my * my)
     heading = wrap_pi(jm.atan2(my, mx)) if moved > 0.0 else last_heading
-    return [
-        _clip(sqrt(px * px + py * py), 0.0, 3.2),
-        wrap_pi(jm.atan2(py, px)),
-        _clip(moved / dt, 0.0, 0.6),
-        heading,
-    ], heading
+    return [sqrt(px * px + py * py), wrap_pi(jm.atan2(py, px)), moved / dt, heading], heading
+
+
+def interception_observation(ball_player: tuple[float, float], ball_motion: tuple[float, float],
+                             dt: float, last_heading: float) -> tuple[list[float], float]:
+    """The four interception variables (:func:`interception_state`) clipped to the tile coder's
+    ranges; returns them and the heading to keep for a ball at rest."""
+    (dist, angle, speed, heading), kept = interception_state(ball_player, ball_motion, dt,
+                                                             last_heading)
+    return [_clip(dist, 0.0, 3.2), angle, _clip(speed, 0.0, 0.6), heading], kept
 
 
 class ShootingAdapter:
@@ -173,6 +204,11 @@ class ShootingAdapter:
         """The observation and the bearing ball → goal centre (field frame, radians)."""
         _, bg, bk = self.vectors()
         return shooting_observation(bg, bk, self.sign), jm.atan2(bg[1], bg[0])
+
+    def raw_state(self) -> list[float]:
+        """The state variables before clipping (diagnostics; reads the world, changes nothing)."""
+        _, bg, bk = self.vectors()
+        return shooting_state(bg, bk, self.sign)
 
 
 class InterceptionAdapter:
@@ -216,3 +252,16 @@ class InterceptionAdapter:
             self._prev = (bx, by)
             self._heading = heading
         return obs, jm.atan2(rby, rbx)
+
+    def raw_state(self, dt: float) -> list[float]:
+        """The state variables before clipping, from the same history as the next
+        :meth:`observe` (diagnostics; pure: the history does not move)."""
+        b = self.ball
+        r = self.robot
+        bx = b.x
+        by = b.y
+        prev = self._prev if self._prev is not None else (bx, by)
+        rbx = bx - r.x  # negated below exactly as observe() does (signed zeros included)
+        rby = by - r.y
+        return interception_state((-rbx, -rby), (bx - prev[0], by - prev[1]), dt,
+                                  self._heading)[0]

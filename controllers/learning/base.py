@@ -68,6 +68,12 @@ class LearningControlSystem(ControlSystem):
         """
         raise NotImplementedError
 
+    def raw_observation(self) -> list[float]:
+        """The state variables of ``observe(advance=False)`` before clipping (spec §6.3: the
+        raw values, for diagnostics). Pure, like ``observe(advance=False)``; clipping them with
+        ``self.adapter.space.clip`` gives that observation bit for bit."""
+        raise NotImplementedError
+
     def act(self) -> None:
         """Carry out ``self.action`` this step."""
         raise NotImplementedError

@@ -36,6 +36,9 @@ class LearningInterceptor(LearningControlSystem):
             self._bearing = bearing
         return obs
 
+    def raw_observation(self) -> list[float]:
+        return self.adapter.raw_state(self.referee.dt)
+
     def act(self) -> None:
         r = self.robot
         r.set_steer_heading(-1, self._bearing + self.adapter.offsets_rad[self.action])

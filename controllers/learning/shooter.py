@@ -55,6 +55,9 @@ class LearningShooter(LearningControlSystem):
             self._bearing = jm.atan2(bg[1], bg[0])
         return shooting_observation(bg, bk, a.sign)
 
+    def raw_observation(self) -> list[float]:
+        return self.adapter.raw_state()
+
     def act(self) -> None:
         r = self.robot
         if self.kicked:

@@ -4,6 +4,7 @@ on EpisodeRecord, skip_to_next_episode(), and the unclipped state variables."""
 from __future__ import annotations
 
 import copy
+from math import isfinite
 
 import pytest
 
@@ -115,3 +116,27 @@ def test_skip_needs_a_running_episode() -> None:
     assert ref.finished and ref.records == []
     with pytest.raises(TbsimError, match="over"):
         ref.skip_to_next_episode()
+
+
+@pytest.mark.parametrize("path, options", [
+    (SHOOTING, {"ball_distance_min": "1.7", "ball_distance_max": "2.4"}),  # beyond 1.5 m
+    (INTERCEPTION, {"player_x": "-1.3", "player_y": "-0.7", "ball_x": "1.3", "ball_y": "0.7",
+                    "launch_speed": "0.9"}),  # beyond 3.2 m and 0.6 m/s
+])
+def test_raw_state_variables_clip_to_the_observation(path, options) -> None:  # type: ignore[no-untyped-def]
+    kernel, world, ref = start(path, 7, episodes=3, learning="false", **options)
+    ctl = world.controllers[0]
+    space = ctl.adapter.space
+    beyond = 0
+    for _ in range(120):
+        if ref.playing:
+            before = _controller_state(ctl)
+            raw = ctl.raw_observation()
+            assert _controller_state(ctl) == before  # pure
+            obs = ctl.observe(advance=False)
+            assert space.clip(raw) == obs  # bit for bit
+            beyond += raw != obs
+            assert all(isfinite(v) for v in raw)
+        if kernel.step():
+            break
+    assert beyond > 10  # the raw values did leave the tile coder's ranges
