@@ -31,7 +31,9 @@ so there is exactly one truncation either way.
 ``info``: ``event`` (``"goal"``, ``"miss"``, ``"intercept"`` or None), the referee's
 ``outcome`` (``saved``, ``wide``, ``timeout``, ...), ``episode_index`` and ``episode_seed`` (a
 ``numpy.uint64``, so vector environments can batch it),
-``sim_time`` (ms), ``steps`` (decisions so far), ``sim_steps`` and ``discount`` (this step), and
+``sim_time`` (ms), ``steps`` (decisions so far), ``sim_steps`` and ``discount`` (this step),
+``raw_observation`` (the four state variables before clipping, from the controller's
+``raw_observation()``: the observation is them clipped to the space's bounds), and
 ``episode_return`` at an episode's end. The key ``episode`` is left free for Gymnasium's
 ``RecordEpisodeStatistics`` and Stable-Baselines3's ``Monitor``.
 
@@ -204,8 +206,9 @@ class LearningScenarioEnv(gym.Env):
         the referee places the next episode)."""
         s = self._session
         assert s is not None
-        obs = s.controller.observe(advance=False)
-        self._ended = (record, record.last_reward, obs)
+        ctrl = s.controller
+        self._ended = (record, record.last_reward, ctrl.observe(advance=False),
+                       ctrl.raw_observation())
 
     # -- the Gymnasium API ---------------------------------------------------------------------
     def reset(self, *, seed: int | None = None,
@@ -236,7 +239,9 @@ class LearningScenarioEnv(gym.Env):
         self._ended = None
         self._episode_steps = 0
         obs = np.array(ctrl.observe(advance=False), dtype=np.float64)
-        return obs, self._info(None)
+        info = self._info(None)
+        info["raw_observation"] = np.array(ctrl.raw_observation(), dtype=np.float64)
+        return obs, info
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if self._done or self._session is None:
@@ -268,7 +273,7 @@ class LearningScenarioEnv(gym.Env):
         self._episode_steps += 1
         ended = self._ended
         if ended is not None:
-            record, last, obs_list = ended
+            record, last, obs_list, raw = ended
             acc += disc * last
             disc *= gamma
             terminated = bool(record.terminal)
@@ -278,8 +283,10 @@ class LearningScenarioEnv(gym.Env):
             info = self._info(record)
         else:
             obs_list = ctrl.observe(advance=False)
+            raw = ctrl.raw_observation()
             terminated = truncated = False
             info = self._info(None)
+        info["raw_observation"] = np.array(raw, dtype=np.float64)
         info["sim_steps"] = steps
         info["discount"] = disc
         return np.array(obs_list, dtype=np.float64), float(acc), terminated, truncated, info

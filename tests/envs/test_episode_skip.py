@@ -22,14 +22,19 @@ def _physical(env):  # type: ignore[no-untyped-def]
             + [(b.x, b.y, b.vx, b.vy)])
 
 
+def _comparable(info):  # type: ignore[no-untyped-def]
+    """The info dict without the simulated clock (a rebuilt world restarts it), arrays as lists."""
+    return {k: v.tolist() if isinstance(v, np.ndarray) else v
+            for k, v in info.items() if k != "sim_time"}
+
+
 def _episode(env, obs, info, actions):  # type: ignore[no-untyped-def]
-    """The rest of the current episode under a fixed action list: everything it returns (the
-    simulated clock aside, which a rebuilt world restarts) and the physical state each step."""
-    out = [(obs.tolist(), {k: v for k, v in info.items() if k != "sim_time"}, _physical(env))]
+    """The rest of the current episode under a fixed action list: everything it returns and
+    the physical state each step."""
+    out = [(obs.tolist(), _comparable(info), _physical(env))]
     for a in actions:
         obs, r, te, tr, info = env.step(a)
-        out.append((obs.tolist(), r, te, tr, {k: v for k, v in info.items() if k != "sim_time"},
-                    _physical(env)))
+        out.append((obs.tolist(), r, te, tr, _comparable(info), _physical(env)))
         if te or tr:
             return out
     return out
