@@ -222,7 +222,10 @@ class LearningScenarioEnv(gym.Env):
             self._kernel_seed = int(self.np_random.integers(0, 2**31 - 1))
             self._start_session(0, extra)
         elif extra != self._episode_options:  # options are read when the world is built
-            self._start_session(self._session.referee.episode + 1, extra)
+            # after a natural end the referee has already placed the next episode: start there;
+            # mid-episode, abandon the current one
+            nxt = self._session.referee.episode + (0 if self._done else 1)
+            self._start_session(nxt, extra)
         elif not self._fresh:  # mid-episode (a TimeLimit truncation, or the user's reset)
             self._session.referee.skip_to_next_episode()
         s = self._session

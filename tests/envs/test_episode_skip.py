@@ -110,3 +110,19 @@ def test_time_limit_truncation_keeps_the_world() -> None:
     assert tr and not te
     _, info = env.reset()
     assert env.unwrapped.world is world and info["episode_index"] == 1
+
+
+def test_changing_options_after_a_natural_end_plays_the_next_episode_not_the_one_after():
+    import gymnasium as gym
+
+    import tbsim.envs  # noqa: F401 - registers the ids
+
+    env = gym.make("tbsim/Shooting-v0").unwrapped
+    env.reset(seed=5)
+    done = False
+    while not done:
+        _, _, term, trunc, _ = env.step(env.action_space.sample())
+        done = term or trunc
+    assert env._session.referee.episode == 1
+    env.reset(options={"goalie": "patrol"})
+    assert env._session.referee.episode == 1
