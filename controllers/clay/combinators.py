@@ -60,8 +60,17 @@ class v_Average_vv(CachedVectorNode):
 
     def update(self, t: int) -> None:
         last = self.a.value(t)
-        last.add(self.b.value(t))
-        last.setr(last.r * 0.5)
+        b = self.b.value(t)
+        # last.add(b); last.setr(last.r × 0.5), written out (the length is never negative)
+        x = last.x = last.x + b.x
+        y = last.y = last.y + b.y
+        r = sqrt(x * x + y * y)
+        if r > 0:
+            last.t = jm.atan2(y, x)
+        heading = last.t
+        r = last.r = r * 0.5
+        last.y = r * jm.sin(heading)
+        last.x = r * jm.cos(heading)
         self.last = last
 
 
@@ -150,13 +159,18 @@ class v_LinearAttraction_v(CachedVectorNode):
     def update(self, t: int) -> None:
         g = self.goal.value(t)
         r = g.r
-        if r < self.dz:
+        dz = self.dz
+        if r < dz:
             m = 0.0
         elif r < self.cz:
-            m = (r - self.dz) / (self.cz - self.dz)
+            m = (r - dz) / (self.cz - dz)
         else:
             m = 1.0
-        g.setr(m)
+        # g.setr(m), written out: m is never negative (0 ≤ dz ≤ cz)
+        heading = g.t
+        g.r = m
+        g.y = m * jm.sin(heading)
+        g.x = m * jm.cos(heading)
         self.last = g
 
 
@@ -184,8 +198,14 @@ class v_Swirl_vv(CachedVectorNode):
         self.reference = reference
 
     def update(self, t: int) -> None:
+        sin = jm.sin
+        cos = jm.cos
         last = self.last
-        last.setr(0.0)
+        # last.setr(0): a zero vector that keeps its heading (signed zeros)
+        heading = last.t
+        last.r = 0.0
+        last.y = 0.0 * sin(heading)
+        last.x = 0.0 * cos(heading)
         obs = self.obstacle.value(t)
         ref = self.reference.value(t).t
         td = -best_turn_rad(ref, obs.t)
@@ -204,8 +224,15 @@ class v_Swirl_vv(CachedVectorNode):
                 m = (self.sphere - r) / (self.sphere - self.safety)
             else:
                 m = 0.0
-            obs.setr(m)
-            last.add(obs)
+            # obs.setr(m) (m is never negative), then last.add(obs)
+            obs.r = m
+            oy = obs.y = m * sin(a)
+            ox = obs.x = m * cos(a)
+            x = last.x = last.x + ox
+            y = last.y = last.y + oy
+            r = last.r = sqrt(x * x + y * y)
+            if r > 0:
+                last.t = jm.atan2(y, x)
 
 
 class v_StaticWeightedSum_va(CachedVectorNode):

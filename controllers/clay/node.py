@@ -21,7 +21,12 @@ them in ``embedded`` (Clay's fixed arrays of 20 slots; an empty slot is ``None``
 
 from __future__ import annotations
 
+from math import sqrt
+
+from tbsim import jmath as jm
 from tbsim.geometry.vec2 import Vec2
+
+_new_vec2 = Vec2.__new__
 
 #: Number of slots in Clay's ``embedded`` arrays (v_StaticWeightedSum_va, v_Select_vai, i_Merge_ba).
 MAX_EMBEDDED = 20
@@ -64,8 +69,16 @@ class CachedVectorNode(VectorNode):
             if t > 0:
                 self.lasttime = t
             self.update(t)
+        # Vec2(last.x, last.y), built inline (every node of a graph passes through here each step)
         last = self.last
-        return Vec2(last.x, last.y)
+        x = last.x
+        y = last.y
+        v = _new_vec2(Vec2)
+        v.x = x
+        v.y = y
+        v.t = jm.atan2(y, x)
+        v.r = sqrt(x * x + y * y)
+        return v
 
     def update(self, t: int) -> None:
         """Recompute ``self.last`` for time stamp ``t`` (called only when the cache is stale)."""

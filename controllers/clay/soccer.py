@@ -2,7 +2,9 @@
 
 The pass-through nodes (ball, goals, teammates, opponents, can-kick) have no cache of their own:
 each ``value(t)`` is one sensor call on the robot, so they return whatever the robot returns (fresh
-vectors, except ``get_opponents``, which hands out the robot's cached list itself).
+vectors, except ``get_opponents``, which hands out the robot's cached list itself). Their ``value``
+is the robot's bound sensor method itself (an instance slot that shadows the class method), so an
+evaluation costs exactly the sensor call and no extra Python frame.
 
 ``v_SweetSpot_r`` and ``b_BehindBall_r`` lived next to the teams in TeamBots (stock-teams §6.2).
 Their caches advance whenever ``t != -1`` (initially 0, so they too are stale at ``t = 0``), and
@@ -25,73 +27,61 @@ _BEHIND_MARGIN = 0.06 / 2
 class v_Ball_r(VectorNode):
     """Egocentric vector to the ball centre (one ``get_ball`` call per evaluation)."""
 
-    __slots__ = ("robot",)
+    __slots__ = ("robot", "value")
 
     def __init__(self, robot: Any) -> None:
         self.robot = robot
-
-    def value(self, t: int) -> Vec2:
-        return self.robot.get_ball(t)
+        self.value = robot.get_ball
 
 
 class v_OurGoal_r(VectorNode):
     """Egocentric vector to the centre of the goal we defend."""
 
-    __slots__ = ("robot",)
+    __slots__ = ("robot", "value")
 
     def __init__(self, robot: Any) -> None:
         self.robot = robot
-
-    def value(self, t: int) -> Vec2:
-        return self.robot.get_our_goal(t)
+        self.value = robot.get_our_goal
 
 
 class v_TheirGoal_r(VectorNode):
     """Egocentric vector to the centre of the goal we attack."""
 
-    __slots__ = ("robot",)
+    __slots__ = ("robot", "value")
 
     def __init__(self, robot: Any) -> None:
         self.robot = robot
-
-    def value(self, t: int) -> Vec2:
-        return self.robot.get_opponents_goal(t)
+        self.value = robot.get_opponents_goal
 
 
 class va_Teammates_r(VectorArrayNode):
     """Surface-point vectors to the teammates (the robot's fresh copies)."""
 
-    __slots__ = ("robot",)
+    __slots__ = ("robot", "value")
 
     def __init__(self, robot: Any) -> None:
         self.robot = robot
-
-    def value(self, t: int) -> list[Vec2]:
-        return self.robot.get_teammates(t)
+        self.value = robot.get_teammates
 
 
 class va_Opponents_r(VectorArrayNode):
     """Surface-point vectors to the opponents (the robot's shared cached list)."""
 
-    __slots__ = ("robot",)
+    __slots__ = ("robot", "value")
 
     def __init__(self, robot: Any) -> None:
         self.robot = robot
-
-    def value(self, t: int) -> list[Vec2]:
-        return self.robot.get_opponents(t)
+        self.value = robot.get_opponents
 
 
 class b_CanKick_r(BooleanNode):
     """Whether the ball is in the kicker now (one ``can_kick`` call per evaluation)."""
 
-    __slots__ = ("robot",)
+    __slots__ = ("robot", "value")
 
     def __init__(self, robot: Any) -> None:
         self.robot = robot
-
-    def value(self, t: int) -> bool:
-        return self.robot.can_kick(t)
+        self.value = robot.can_kick
 
 
 class v_SweetSpot_r(VectorNode):
