@@ -42,30 +42,44 @@ class Obstacle:
 
 def angle_a(a: float, b: float) -> float:
     """The unsigned angle between two headings: acos(cos(a − b)), in [0, π]."""
-    return acos(cos(a - b))
+    try:
+        return jm.acos(jm.cos(a - b))
+    except ValueError:  # an infinite difference: Java's NaN, through the wrappers
+        return acos(cos(a - b))
 
 
 def obscures(left: float, right: float, a: float) -> bool:
-    """Whether the interval (left, right) covers heading ``a`` (raw comparisons)."""
-    if left * right < 0.0:
-        if left > 0.0:
-            return left > a and a > right
-        return left > a or a > right
+    """Whether the interval (left, right) covers heading ``a`` (raw comparisons).
+
+    The original first splits on the signs of the edges (``left × right < 0``, then ``left > 0``);
+    with mixed signs, ``left > 0`` is the same test as ``left > right``, so every branch comes
+    down to: between the edges if ``left > right``, else outside them (also for NaN and ±∞).
+    """
     if left > right:
-        return left > a and a > right
+        return left > a > right
     return left > a or a > right
 
 
 def compare(o: Obstacle, other: Obstacle) -> int:
-    """0 if the two overlap, else +1 or −1 by which edges are nearer."""
-    if (
-        obscures(o.left, o.right, other.left)
-        or obscures(o.left, o.right, other.right)
-        or obscures(other.left, other.right, o.left)
-        or obscures(other.left, other.right, o.right)
-    ):
+    """0 if the two overlap, else +1 or −1 by which edges are nearer.
+
+    The four ``obscures`` tests are written out (pure comparisons, so their order is free).
+    """
+    ol = o.left
+    orr = o.right
+    pl = other.left
+    pr = other.right
+    if ol > orr:
+        if ol > pl > orr or ol > pr > orr:
+            return 0
+    elif ol > pl or pl > orr or ol > pr or pr > orr:
         return 0
-    return 1 if angle_a(o.left, other.right) < angle_a(o.right, other.left) else -1
+    if pl > pr:
+        if pl > ol > pr or pl > orr > pr:
+            return 0
+    elif pl > ol or ol > pr or pl > orr or orr > pr:
+        return 0
+    return 1 if angle_a(ol, pr) < angle_a(orr, pl) else -1
 
 
 def merge_into(o: Obstacle, other: Obstacle) -> None:
