@@ -104,7 +104,8 @@ class v_Avoid_va(CachedVectorNode):
         ly = 0.0 * sin(heading)
         lx = 0.0 * cos(heading)
         maxmag = 0.0
-        nonzero = None
+        nonzero = False
+        nx = ny = 0.0
         for o in self.obstacles.value(t):
             r = o.r
             if r < safety:
@@ -113,21 +114,33 @@ class v_Avoid_va(CachedVectorNode):
                 m = (-1 * (sphere - r)) / (sphere - safety)
             else:
                 m = 0.0
-            # o.setr(m), written out: the list element itself changes, as in the original
+            # o.setr(m), written out: the list element itself changes, as in the original.
+            # m is never positive, so |m| is −m, and a negative m flips the element (Vec2.setr).
             ot = o.t
-            o.r = m
-            oy = o.y = m * sin(ot)
-            ox = o.x = m * cos(ot)
-            if m < 0:
-                _flip(o, ot, m)
-            if abs(m) > maxmag:
-                maxmag = abs(m)
+            if m < 0.0:
+                o.r = -m
+                oy = o.y = m * sin(ot)
+                ox = o.x = m * cos(ot)
+                ot += PI
+                while ot >= PI2:
+                    ot -= PI2
+                while ot < 0.0:
+                    ot += PI2
+                o.t = ot
+                if -m > maxmag:
+                    maxmag = -m
+            else:
+                o.r = m
+                oy = o.y = m * sin(ot)
+                ox = o.x = m * cos(ot)
             lx = lx + ox
             ly = ly + oy
-            if lx * lx + ly * ly > 0:
-                nonzero = (lx, ly)
-        if nonzero is not None:
-            heading = jm.atan2(nonzero[1], nonzero[0])
+            if lx * lx + ly * ly > 0.0:
+                nonzero = True
+                nx = lx
+                ny = ly
+        if nonzero:
+            heading = jm.atan2(ny, nx)
         lr = sqrt(lx * lx + ly * ly)
         if lr > 1.0:
             lr = maxmag
@@ -262,26 +275,27 @@ class v_StaticWeightedSum_va(CachedVectorNode):
         # last.setr(0): a zero vector that keeps its heading (signed zeros)
         ly = 0.0 * sin(heading)
         lx = 0.0 * cos(heading)
-        nonzero = None
-        embedded = self.embedded
-        weights = self.weights
-        i = 0
-        while i < MAX_EMBEDDED and embedded[i] is not None:
-            tmp = embedded[i].value(t)
+        nonzero = False
+        nx = ny = 0.0
+        for node, weight in zip(self.embedded, self.weights):
+            if node is None:
+                break
+            tmp = node.value(t)
             # tmp.setr(tmp.r × weight), written out (a child may hand out a stored vector)
-            k = tmp.r = tmp.r * weights[i]
+            k = tmp.r = tmp.r * weight
             tt = tmp.t
             ty = tmp.y = k * sin(tt)
             tx = tmp.x = k * cos(tt)
-            if k < 0:
+            if k < 0.0:
                 _flip(tmp, tt, k)
             lx = lx + tx
             ly = ly + ty
-            if lx * lx + ly * ly > 0:
-                nonzero = (lx, ly)
-            i += 1
-        if nonzero is not None:
-            heading = jm.atan2(nonzero[1], nonzero[0])
+            if lx * lx + ly * ly > 0.0:
+                nonzero = True
+                nx = lx
+                ny = ly
+        if nonzero:
+            heading = jm.atan2(ny, nx)
         last.x = lx
         last.y = ly
         last.t = heading

@@ -14,14 +14,18 @@ in place; that aliasing is part of the behaviour.
 
 from __future__ import annotations
 
+from math import sqrt
 from typing import Any
 
+from tbsim import jmath as jm
 from tbsim.geometry.vec2 import Vec2
 
 from tbsim.controllers.clay.node import BooleanNode, VectorArrayNode, VectorNode
 
 #: Half a robot radius (0.06 / 2): how far the ball must be ahead in x to count as "behind it".
 _BEHIND_MARGIN = 0.06 / 2
+
+_new_vec2 = Vec2.__new__
 
 
 class v_Ball_r(VectorNode):
@@ -104,10 +108,24 @@ class v_SweetSpot_r(VectorNode):
             robot = self.robot
             ball = robot.get_ball(t)
             goal = robot.get_opponents_goal(t)
-            spot = Vec2(ball.x, ball.y)
-            spot.sub(goal)
-            spot.setr(0.06)
-            spot.add(ball)
+            # spot := Vec2(ball); sub(goal); setr(0.06); add(ball), with Vec2's rules written out
+            # (a zero vector keeps its heading, so Vec2(ball)'s atan2 is needed only then)
+            atan2 = jm.atan2
+            bx = ball.x
+            by = ball.y
+            x = bx - goal.x
+            y = by - goal.y
+            heading = atan2(y, x) if sqrt(x * x + y * y) > 0.0 else atan2(by, bx)
+            x = 0.06 * jm.cos(heading) + bx
+            y = 0.06 * jm.sin(heading) + by
+            r = sqrt(x * x + y * y)
+            if r > 0.0:
+                heading = atan2(y, x)
+            spot = _new_vec2(Vec2)
+            spot.x = x
+            spot.y = y
+            spot.t = heading
+            spot.r = r
             self.last = spot
         return self.last
 
