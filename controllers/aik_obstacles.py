@@ -117,32 +117,40 @@ def list_add(obstacles: list[Obstacle], o: Obstacle) -> None:
         i -= 1
 
 
-def _edge_heading(d: float, t: float, p: Vec2, outside: bool) -> float:
-    """Heading of Vec2(d cos t, d sin t), plus ``p`` when the player is outside the clearance."""
-    x = d * jm.cos(t)
-    y = d * jm.sin(t)
-    if outside:
-        sx = x + p.x
-        sy = y + p.y
-        if sqrt(sx * sx + sy * sy) > 0:
-            return jm.atan2(sy, sx)
-    return jm.atan2(y, x)
-
-
 def new_obstacle(g: Vec2, p: Vec2) -> Obstacle:
-    """The obstacle that player ``p`` (a centre vector) makes for heading toward ``g``."""
+    """The obstacle that player ``p`` (a centre vector) makes for heading toward ``g``.
+
+    Each edge is the heading of Vec2(d cos t, d sin t), plus ``p`` when the player is outside
+    the clearance (a zero sum keeps the first vector's heading, as Vec2.add does).
+    """
+    sin = jm.sin
+    cos = jm.cos
+    atan2 = jm.atan2
     cp = g.x * p.y - g.y * p.x
     d = CLEARANCE
-    pr = p.r
-    outside = pr > d
+    outside = p.r > d
     if cp >= 0.0:
         t1 = g.t - _HALF_PI if outside else p.t - WIDE
         t2 = g.t + PI if outside else p.t + WIDE
     else:
         t1 = g.t + _HALF_PI if outside else p.t + WIDE
         t2 = g.t + PI if outside else p.t - WIDE
-    h1 = _edge_heading(d, t1, p, outside)
-    h2 = _edge_heading(d, t2, p, outside)
+    x1 = d * cos(t1)
+    y1 = d * sin(t1)
+    x2 = d * cos(t2)
+    y2 = d * sin(t2)
+    if outside:
+        px = p.x
+        py = p.y
+        sx = x1 + px
+        sy = y1 + py
+        h1 = atan2(sy, sx) if sqrt(sx * sx + sy * sy) > 0.0 else atan2(y1, x1)
+        sx = x2 + px
+        sy = y2 + py
+        h2 = atan2(sy, sx) if sqrt(sx * sx + sy * sy) > 0.0 else atan2(y2, x2)
+    else:
+        h1 = atan2(y1, x1)
+        h2 = atan2(y2, x2)
     if cp >= 0.0:
         return Obstacle(h2, h1)
     return Obstacle(h1, h2)

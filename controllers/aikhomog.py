@@ -77,10 +77,6 @@ class AIKHomoG(ControlSystem):
         self.offpos2 = Vec2(spot_x, (-GOAL_WIDTH) / 2.0 - RADIUS)
 
     # -- helpers -------------------------------------------------------------------------------
-    def _behind(self, x1: float, x2: float) -> bool:
-        """x1 lies nearer our own goal than x2."""
-        return x1 < x2 if self.side < 0 else x2 < x1
-
     def _is_handler(self, ball: Vec2, mates: list[Vec2]) -> bool:
         """No teammate is behind the ball and near it, nor (for a far ball) clearly nearer to it.
 
@@ -121,7 +117,7 @@ class AIKHomoG(ControlSystem):
             t = m.t + PI
             while t > PI2:
                 t -= PI2
-            while t < 0:
+            while t < 0.0:
                 t += PI2
             k = 1.0 / (m.r * m.r)
             fx = fx + k * cos(t)
@@ -139,17 +135,22 @@ class AIKHomoG(ControlSystem):
         # gp := Vec2(goalie_x, 0) − pos; gpb := clone(ball) − gp
         bx = ball.x - (goalie_x - px)
         by = ball.y - (0.0 - py)
-        if self._behind(bx, 0.0):
+        if (bx < 0.0) if self.side < 0 else (0.0 < bx):  # gpb.x lies nearer our own goal than 0
             k = -1.0 if by < 0.0 else 1.0
         else:
-            k = sin(atan2(by, bx) if sqrt(bx * bx + by * by) > 0 else ball.t)
+            k = sin(atan2(by, bx) if sqrt(bx * bx + by * by) > 0.0 else ball.t)
         # the goalie spot, |y| ≤ 0.25: gp := Vec2(goalie_x, (k × 0.5) / 2) − pos
         gx = goalie_x - px
         gy = (k * 0.5) / 2 - py
         gr = sqrt(gx * gx + gy * gy)
         if gr < MARGIN:
             return 0.0, 0.0
-        if not _held(mates, gx, gy):
+        for m in mates:  # _held(mates, gx, gy), written out
+            dx = m.x - gx
+            dy = m.y - gy
+            if sqrt(dx * dx + dy * dy) < MARGIN:
+                break
+        else:
             t = atan2(gy, gx)
             k = GOALIE_G / (gr * gr)
             fx = fx + k * cos(t)
@@ -161,7 +162,15 @@ class AIKHomoG(ControlSystem):
             rr = sqrt(rx * rx + ry * ry)
             if rr < MARGIN:
                 return 0.0, 0.0
-            if _held(mates, rx, ry):
+            for m in mates:  # _held(mates, rx, ry), written out
+                dx = m.x - rx
+                dy = m.y - ry
+                if sqrt(dx * dx + dy * dy) < MARGIN:
+                    held = True
+                    break
+            else:
+                held = False
+            if held:
                 fx = fx + 0.0
                 fy = fy + 0.0
             else:
@@ -223,16 +232,6 @@ class AIKHomoG(ControlSystem):
             robot.set_speed(ts, 1.0)
         robot.set_display_string(_free_direction_text(*shown))
         return OK
-
-
-def _held(mates: list[Vec2], sx: float, sy: float) -> bool:
-    """A teammate's centre lies within 2 cm of the egocentric spot (sx, sy)."""
-    for m in mates:
-        dx = m.x - sx
-        dy = m.y - sy
-        if sqrt(dx * dx + dy * dy) < MARGIN:
-            return True
-    return False
 
 
 def kick_position(ball: Vec2, target: Vec2) -> Vec2:
