@@ -82,6 +82,11 @@ def _print_result(args: argparse.Namespace, result) -> None:  # type: ignore[no-
                 )
             else:
                 print(f"trial {trial.trial + 1}: {trial.steps} steps, {trial.sim_time_ms} ms simulated")
+            if "scenario" in rep:
+                outcomes = ", ".join(f"{n} {o}" for o, n in sorted((rep.get("outcomes") or {}).items()))
+                mean = rep.get("mean_return")
+                print(f"  {rep['scenario']}: {rep.get('episodes', 0)} episodes ({outcomes or 'none ended'})"
+                      + (f", mean return {mean:.3f}" if mean is not None else ""))
             forage = rep.get("forage")
             if forage:
                 def counts(kind: str) -> str:
