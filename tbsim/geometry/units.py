@@ -17,7 +17,7 @@ def clip_rad(a: float) -> float:
     """Normalise to [0, 2π) by repeated ±2π (the result can be exactly 2π; NaN passes)."""
     while a >= PI2:
         a -= PI2
-    while a < 0:
+    while a < 0.0:
         a += PI2
     return a
 
@@ -26,7 +26,7 @@ def clip_deg(d: float) -> float:
     """Normalise degrees to [0, 360) by repeated ±360."""
     while d >= 360.0:
         d -= 360.0
-    while d < 0:
+    while d < 0.0:
         d += 360.0
     return d
 
@@ -35,11 +35,11 @@ def best_turn_rad(start: float, finish: float) -> float:
     """The signed smallest turn from ``start`` to ``finish``, in [−π, π]."""
     while start >= PI2:
         start -= PI2
-    while start < 0:
+    while start < 0.0:
         start += PI2
     while finish >= PI2:
         finish -= PI2
-    while finish < 0:
+    while finish < 0.0:
         finish += PI2
     rot = finish - start
     if rot > PI:

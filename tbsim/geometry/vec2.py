@@ -62,34 +62,34 @@ class Vec2:
         self.x = x
         y = self.y
         r = self.r = sqrt(x * x + y * y)
-        if r > 0:
+        if r > 0.0:
             self.t = jm.atan2(y, x)
 
     def sety(self, y: float) -> None:
         self.y = y
         x = self.x
         r = self.r = sqrt(x * x + y * y)
-        if r > 0:
+        if r > 0.0:
             self.t = jm.atan2(y, x)
 
     def add(self, other: "Vec2") -> None:
         x = self.x = self.x + other.x
         y = self.y = self.y + other.y
         r = self.r = sqrt(x * x + y * y)
-        if r > 0:
+        if r > 0.0:
             self.t = jm.atan2(y, x)
 
     def sub(self, other: "Vec2") -> None:
         x = self.x = self.x - other.x
         y = self.y = self.y - other.y
         r = self.r = sqrt(x * x + y * y)
-        if r > 0:
+        if r > 0.0:
             self.t = jm.atan2(y, x)
 
     def sett(self, t: float) -> None:
         while t > PI2:
             t -= PI2
-        while t < 0:
+        while t < 0.0:
             t += PI2
         self.t = t
         r = self.r
@@ -101,11 +101,11 @@ class Vec2:
         t = self.t
         self.y = r * jm.sin(t)
         self.x = r * jm.cos(t)
-        if r < 0:
+        if r < 0.0:
             t += PI
             while t >= PI2:
                 t -= PI2
-            while t < 0:
+            while t < 0.0:
                 t += PI2
             self.t = t
             self.r = -r
@@ -117,13 +117,13 @@ class Vec2:
 
     def quadrant(self) -> int:
         q = self.t + PI / 4
-        if q < 0:
+        if q < 0.0:
             q += PI2
         return int(q / (PI / 2)) % 4
 
     def octant(self) -> int:
         q = self.t + PI / 8
-        if q < 0:
+        if q < 0.0:
             q += PI2
         return int(q / (PI / 4)) % 8
 

@@ -60,7 +60,7 @@ class RobotCommon:
         """Speed as a fraction of the base speed, clipped to [0, 1] (no reverse; NaN passes)."""
         if speed > 1.0:
             speed = 1.0
-        elif speed < 0:
+        elif speed < 0.0:
             speed = 0.0
         self.desired_speed = speed
 
@@ -69,7 +69,7 @@ class RobotCommon:
         top = self.MAX_TRANSLATION  # type: ignore[attr-defined]
         if speed > top:
             speed = top
-        elif speed < 0:
+        elif speed < 0.0:
             speed = 0.0
         self.base_speed = speed
 

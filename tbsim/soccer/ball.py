@@ -116,13 +116,13 @@ class GolfBallSim(SimulatedObject):
         x = self.x = self.x + dx
         y = self.y = self.y + dy
         self._p_reset = False
-        if sqrt(x * x + y * y) > 0:
+        if sqrt(x * x + y * y) > 0.0:
             self._pt_dirty = True
 
     def _set_velocity_angle(self, t: float) -> None:  # Vec2.sett on the velocity
         while t > PI2:
             t -= PI2
-        while t < 0:
+        while t < 0.0:
             t += PI2
         self.vt = t
         r = self.vr
@@ -190,7 +190,7 @@ class GolfBallSim(SimulatedObject):
                 dy = o.y - ppy
                 if sqrt(dx * dx + dy * dy) > o.radius:
                     continue
-            elif o.closest_dist(ppx, ppy) > 0:
+            elif o.closest_dist(ppx, ppy) > 0.0:
                 continue
             n = o.closest_point(ppx, ppy).t
             mvx = mvy = 0.0
@@ -199,7 +199,7 @@ class GolfBallSim(SimulatedObject):
         self._add_position(mvx, mvy)
         # Decelerate after the move; the direction is kept.
         speed = self.vr - DECELERATION * dt
-        if speed < 0:
+        if speed < 0.0:
             speed = 0.0
         self._set_speed(speed)
         # Goal test on the centre.
@@ -213,7 +213,7 @@ class GolfBallSim(SimulatedObject):
                 self.east_score += 1
             self._reset_to_centre()
             self.goals.append((world.sim_time, self.west_score, self.east_score))
-        if self.shotclock <= 0:
+        if self.shotclock <= 0.0:
             self._reset_to_centre()
         # Stuck rule (teleports above count as displacement).
         dx = lx - self.x
@@ -236,7 +236,7 @@ class GolfBallSim(SimulatedObject):
         self.vx = a
         vy = self.vy
         r = self.vr = sqrt(a * a + vy * vy)
-        if r > 0:
+        if r > 0.0:
             self.vt = jm.atan2(vy, a)
 
     def _set_vy(self, a: float) -> None:  # Vec2.sety on the velocity
@@ -244,7 +244,7 @@ class GolfBallSim(SimulatedObject):
         self.vy = a
         vx = self.vx
         r = self.vr = sqrt(vx * vx + a * a)
-        if r > 0:
+        if r > 0.0:
             self.vt = jm.atan2(a, vx)
 
     def bind(self, world: "World") -> None:

@@ -105,7 +105,7 @@ class SocSmallSim(SocSmallSensors, RobotCommon, SimulatedObject):
         """Vec2.sett on the steering vector."""
         while t > PI2:
             t -= PI2
-        while t < 0:
+        while t < 0.0:
             t += PI2
         self.st = t
         r = self.sr
@@ -144,12 +144,12 @@ class SocSmallSim(SocSmallSensors, RobotCommon, SimulatedObject):
         start = st
         while start >= PI2:
             start -= PI2
-        while start < 0:
+        while start < 0.0:
             start += PI2
         finish = self.desired_heading
         while finish >= PI2:
             finish -= PI2
-        while finish < 0:
+        while finish < 0.0:
             finish += PI2
         sturn = finish - start
         if sturn > PI:
@@ -162,7 +162,7 @@ class SocSmallSim(SocSmallSensors, RobotCommon, SimulatedObject):
         elif sturn < -lim:
             sturn = -lim
         nt = st + sturn
-        if nt != st or nt > PI2 or nt < 0 or not self._steer_synced:
+        if nt != st or nt > PI2 or nt < 0.0 or not self._steer_synced:
             self._sett_steer(nt)
             self._steer_synced = True
         # Velocity = Vec2(steer.x, steer.y).setr(base · desired); mv = Vec2(v).setr(|v|·dt).
@@ -199,14 +199,14 @@ class SocSmallSim(SocSmallSensors, RobotCommon, SimulatedObject):
         if ppx + RADIUS > FIELD_X or ppx - RADIUS < -FIELD_X:
             vx = 0.0
             vr = sqrt(vy * vy)
-            if vr > 0:
+            if vr > 0.0:
                 vt = jm.atan2(vy, 0.0)
             mvx = 0.0
             ppx = x
         if ppy + RADIUS > FIELD_Y or ppy - RADIUS < -FIELD_Y:
             vy = 0.0
             vr = sqrt(vx * vx)
-            if vr > 0:
+            if vr > 0.0:
                 vt = jm.atan2(0.0, vx)
             mvy = 0.0
             ppy = y

@@ -62,7 +62,7 @@ class SocSmallSensors:
         v.x = x
         v.y = y
         r = v.r = sqrt(x * x + y * y)
-        v.t = jm.atan2(y, x) if r > 0 else jm.atan2(ty, tx)
+        v.t = jm.atan2(y, x) if r > 0.0 else jm.atan2(ty, tx)
         return v
 
     def get_ball(self, t: int = -1) -> Vec2:
@@ -96,7 +96,7 @@ class SocSmallSensors:
             dx = ox - px
             dy = oy - py
             dr = sqrt(dx * dx + dy * dy)
-            t = atan2(dy, dx) if dr > 0 else atan2(oy, ox)
+            t = atan2(dy, dx) if dr > 0.0 else atan2(oy, ox)
             nr = 0.0 if dr < RADIUS else dr - RADIUS
             if nr < rng:
                 # Vec2(nr·cos t, nr·sin t), built inline (this loop is on every team's hot path)
@@ -118,7 +118,7 @@ class SocSmallSensors:
                 self._mates_last = t
         # Java returns new Vec2(c.x, c.y) for each cached c: the same four fields bit for bit as
         # a verbatim copy, since c was itself built from those components.
-        return [c.clone() for c in self._mates]
+        return _copies(self._mates)
 
     def get_opponents(self, t: int) -> list[Vec2]:
         """Vectors to the nearest surface point of each opponent in range (the cached list itself)."""
@@ -150,7 +150,7 @@ class SocSmallSensors:
             self._obst = found
             if t != -1:
                 self._obst_last = t
-        return [c.clone() for c in self._obst]
+        return _copies(self._obst)
 
     def set_obstacle_max_range(self, r: float) -> None:
         """Range (m) of get_obstacles (default 4.0)."""
@@ -185,3 +185,17 @@ class SocSmallSensors:
         dx = ball.x - (kx + self.x)
         dy = ball.y - (ky + self.y)
         return sqrt(dx * dx + dy * dy) <= KICKER_SPOT_RADIUS
+
+
+def _copies(vectors: list[Vec2]) -> list[Vec2]:
+    """Verbatim copies (``Vec2.clone``) written inline: these lists are built every step."""
+    new = Vec2.__new__
+    out = []
+    for c in vectors:
+        v = new(Vec2)
+        v.x = c.x
+        v.y = c.y
+        v.t = c.t
+        v.r = c.r
+        out.append(v)
+    return out
