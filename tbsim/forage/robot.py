@@ -35,7 +35,7 @@ from tbsim.forage.sensors import (
 )
 from tbsim.geometry.units import PI, PI2, best_turn_rad, clip_rad
 from tbsim.geometry.vec2 import Vec2
-from tbsim.objects.base import SimulatedObject
+from tbsim.objects.base import CircularBody, SimulatedObject
 from tbsim.objects.robot import RobotCommon
 
 if TYPE_CHECKING:
@@ -53,12 +53,11 @@ _REACH = RADIUS + 1e-9
 HEADLESS_BOUNDS = (-1000.0, 1000.0, -1000.0, 1000.0)
 
 
-class SimpleN150Sim(N150Sensors, RobotCommon, SimulatedObject):
+class SimpleN150Sim(N150Sensors, RobotCommon, CircularBody, SimulatedObject):
     """A Nomad 150 with a turret (``EDU.gatech.cc.is.abstractrobot.SimpleN150Sim``)."""
 
     is_obstacle = True
     is_robot = True
-    circular = True
     has_dynamics = True
     robot_kind = "SimpleN150"
     #: the interfaces it implements: control systems for any of them accept it
@@ -306,21 +305,6 @@ class SimpleN150Sim(N150Sensors, RobotCommon, SimulatedObject):
         """No effect in simulation."""
 
     # -- object protocol -----------------------------------------------------------------------
-    def closest_point(self, fx: float, fy: float) -> Vec2:
-        v = Vec2(self.x, self.y)
-        v.sub(Vec2(fx, fy))
-        if v.r < RADIUS:
-            v.setr(0.0)
-        else:
-            v.setr(v.r - RADIUS)
-        return v
-
-    def closest_dist(self, fx: float, fy: float) -> float:
-        dx = self.x - fx
-        dy = self.y - fy
-        d = sqrt(dx * dx + dy * dy)
-        return 0.0 if d < RADIUS else d - RADIUS
-
     def center_dist(self, fx: float, fy: float) -> float:
         dx = self.x - fx
         dy = self.y - fy

@@ -12,6 +12,7 @@ of the closest-point vector without building it (the hot physics loops use it).
 
 from __future__ import annotations
 
+from math import sqrt
 from typing import TYPE_CHECKING
 
 from tbsim.geometry.vec2 import Vec2
@@ -114,3 +115,28 @@ class SimulatedObject:
     def state_text(self) -> str:
         """What the ``view_object_info`` flag shows next to the object."""
         return ""
+
+
+class CircularBody:
+    """Mixin: a disc of ``radius`` whose closest point from P is the vector from P towards its
+    centre, of length max(0, dist − radius) (obstacles, robots). Sets ``circular`` so the physics
+    loops may compute the same length inline from ``x``, ``y`` and ``radius``."""
+
+    circular = True
+
+    def closest_point(self, fx: float, fy: float) -> Vec2:
+        v = Vec2(self.x, self.y)  # type: ignore[attr-defined]
+        v.sub(Vec2(fx, fy))
+        r = self.radius  # type: ignore[attr-defined]
+        if v.r < r:
+            v.setr(0.0)
+        else:
+            v.setr(v.r - r)
+        return v
+
+    def closest_dist(self, fx: float, fy: float) -> float:
+        dx = self.x - fx  # type: ignore[attr-defined]
+        dy = self.y - fy  # type: ignore[attr-defined]
+        d = sqrt(dx * dx + dy * dy)
+        r = self.radius  # type: ignore[attr-defined]
+        return 0.0 if d < r else d - r

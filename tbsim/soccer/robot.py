@@ -21,7 +21,7 @@ from tbsim import jmath as jm
 from tbsim.communication import Transceiver
 from tbsim.geometry.units import PI, PI2, clip_rad
 from tbsim.geometry.vec2 import Vec2
-from tbsim.objects.base import SimulatedObject
+from tbsim.objects.base import CircularBody, SimulatedObject
 from tbsim.objects.robot import RobotCommon
 from tbsim.soccer.ball import PLAY
 from tbsim.soccer.sensors import SocSmallSensors
@@ -50,7 +50,7 @@ def _zero_move_changes_bits(x: float, mvx: float, y: float, mvy: float) -> bool:
     )
 
 
-class SocSmallSim(SocSmallSensors, RobotCommon, SimulatedObject):
+class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
     """A RoboCup small-size soccer robot (``EDU.gatech.cc.is.abstractrobot.SocSmallSim``)."""
 
     is_obstacle = True
@@ -282,24 +282,7 @@ class SocSmallSim(SocSmallSensors, RobotCommon, SimulatedObject):
         self.x = p.x
         self.x = p.y
 
-    # -- object protocol -------------------------------------------------------------------
-    circular = True
-
-    def closest_point(self, fx: float, fy: float) -> Vec2:
-        v = Vec2(self.x, self.y)
-        v.sub(Vec2(fx, fy))
-        if v.r < RADIUS:
-            v.setr(0.0)
-        else:
-            v.setr(v.r - RADIUS)
-        return v
-
-    def closest_dist(self, fx: float, fy: float) -> float:
-        dx = self.x - fx
-        dy = self.y - fy
-        d = sqrt(dx * dx + dy * dy)
-        return 0.0 if d < RADIUS else d - RADIUS
-
+    # -- drawing ---------------------------------------------------------------------------
     def draw(self, canvas) -> None:  # type: ignore[no-untyped-def]
         """TeamBots' look: a disc in quarters, the quarter starting at the heading and its opposite
         in the first colour, the other two in the second, and a black line along the heading."""
