@@ -77,13 +77,22 @@ def registry():
     return build_registry(make_plugin_manager(extra_plugins=[Plugin()], autoload=False))
 
 
-def test_stock_step_count_is_timeout_over_timestep_plus_one():
+def test_step_count_is_ceil_timeout_over_timestep_plus_one():
+    # the end test comes before time advances: steps at t = 0, Δ, 2Δ, ... until t >= timeout
+    # (600,000 ms at 50 ms is 12,001 steps; tests/teams plays that whole game)
+    for timeout, step, expected in ((1000, 50, 21), (1025, 50, 22), (1000, 100, 11), (1, 100, 2)):
+        result = Kernel(scene(timeout=timeout, step=step)).run()
+        assert result.trials[0].steps == expected, (timeout, step)
+        assert result.trials[0].sim_time_ms == (expected - 1) * step
+
+
+def test_stepping_in_slices_reports_the_last_step_time():
     k = Kernel(dsc.load(str(STOCK)), timeout=600000)
     k.start_trial()
     k.run_trial(max_steps=5)
-    assert k.steps == 5 and k.sim_time == 200  # the last step ran at t = 200
-    # the end test comes before time advances: steps at t = 0, 50, ..., 600000
-    assert 600000 // 50 + 1 == 12001
+    assert k.steps == 5 and k.sim_time == 200  # the fifth step ran at t = 200
+    k.run_trial(max_steps=1)
+    assert k.steps == 6 and k.sim_time == 250
 
 
 def test_later_trials_have_one_step_fewer_and_seeds_continue():
