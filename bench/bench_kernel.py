@@ -22,28 +22,10 @@ sys.path.insert(0, str(ROOT))
 
 STOCK = ROOT / "descriptions" / "robocup.dsc"
 
-HEADER = """bounds -1.47 1.47 -.8625 .8625
-seed 3
-timeout {timeout}
-timestep 50
-object EDU.gatech.cc.is.simulation.SocFieldSmallSim 0 0 0 0 x009000 x000000 0
-object EDU.gatech.cc.is.simulation.ObstacleInvisibleSim 2.047 1.4396 0 1.0 x000000 x000000 0
-object EDU.gatech.cc.is.simulation.ObstacleInvisibleSim -2.047 1.4396 0 1.0 x000000 x000000 0
-object EDU.gatech.cc.is.simulation.ObstacleInvisibleSim 2.047 -1.4396 0 1.0 x000000 x000000 0
-object EDU.gatech.cc.is.simulation.ObstacleInvisibleSim -2.047 -1.4396 0 1.0 x000000 x000000 0
-object EDU.gatech.cc.is.simulation.GolfBallNoiseSim 0 0 0 0.02 xF0B000 x000000 3
-"""
-
-
 def scene_text(n_robots: int, west: str, east: str, timeout: int = 600000) -> str:
-    lines = [HEADER.format(timeout=timeout)]
-    for i in range(n_robots):
-        side_west = i < n_robots // 2
-        x = -0.5 if side_west else 0.5
-        team = west if side_west else east
-        vc = 1 if side_west else 2
-        lines.append(f"robot EDU.gatech.cc.is.abstractrobot.SocSmallSim {team} {x} 0 0 xFF0000 x0000FF {vc}\n")
-    return "".join(lines)
+    from tbsim.testing import soccer_scene_text
+
+    return soccer_scene_text(west, east, per_side=n_robots // 2, timeout=timeout)
 
 
 def whole_process(path: str, repeat: int, extra: list[str]) -> list[float]:
