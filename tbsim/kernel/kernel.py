@@ -206,8 +206,17 @@ class Kernel:
         """Run one step of the current trial; True if that step ended the trial."""
         return self.run_trial(max_steps=1)
 
-    def run(self) -> RunResult:
-        """Play every trial to its end and return the results."""
+    def run(
+        self,
+        on_step: Callable[["Kernel"], None] | None = None,
+        on_trial_start: Callable[["Kernel"], None] | None = None,
+        on_trial_done: Callable[["Kernel"], None] | None = None,
+    ) -> RunResult:
+        """Play every trial to its end and return the results.
+
+        The callbacks are for front ends that follow a run (frame writers, recorders): after a
+        trial's world is built, after every step, and after its last step (before trial_end()).
+        """
         if self.timeout <= 0:
             raise TbsimError(
                 f"{self.scene.path}: the scene sets no timeout, so a headless run would never end "
@@ -216,7 +225,11 @@ class Kernel:
         try:
             for _ in range(self.trials):
                 self.start_trial()
-                self.run_trial()
+                if on_trial_start is not None:
+                    on_trial_start(self)
+                self.run_trial(on_step=on_step)
+                if on_trial_done is not None:
+                    on_trial_done(self)
                 self.end_trial()
         finally:
             self.quit()

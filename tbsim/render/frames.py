@@ -33,17 +33,9 @@ class FrameWriter:
             render_svg(kernel).write(os.path.join(self.directory, name))
             self.count += 1
 
+    def _first_frame(self, kernel: Any) -> None:
+        render_svg(kernel).write(os.path.join(self.directory, f"frame-t{kernel.trial + 1:02d}-000000.svg"))
+        self.count += 1
+
     def run(self) -> Any:
-        k = self.kernel
-        if k.timeout <= 0:
-            return k.run()  # raises the no-timeout error
-        try:
-            for _ in range(k.trials):
-                k.start_trial()
-                render_svg(k).write(os.path.join(self.directory, f"frame-t{k.trial + 1:02d}-000000.svg"))
-                self.count += 1
-                k.run_trial(on_step=self._frame)
-                k.end_trial()
-        finally:
-            k.quit()
-        return k.result
+        return self.kernel.run(on_step=self._frame, on_trial_start=self._first_frame)

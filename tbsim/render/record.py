@@ -187,6 +187,14 @@ class Recorder:
         self._stream.add(canvas)
         self.frames += 1
 
+    def _trial_start(self, kernel: Any) -> None:
+        self._last_recorded = 0
+        self._frame()
+
+    def _trial_done(self, kernel: Any) -> None:
+        if self._last_recorded != kernel.steps:  # the last step is always recorded
+            self._frame()
+
     def _on_step(self, kernel: Any) -> None:
         if self.trails:
             record_trails(kernel.world)
@@ -202,20 +210,11 @@ class Recorder:
         self._stream = self._open()
         ok = False
         try:
-            for _ in range(k.trials):
-                k.start_trial()
-                self._last_recorded = 0
-                self._frame()
-                k.run_trial(on_step=self._on_step)
-                if self._last_recorded != k.steps:
-                    self._frame()
-                k.end_trial()
+            k.run(on_step=self._on_step, on_trial_start=self._trial_start,
+                  on_trial_done=self._trial_done)
             ok = True
         finally:
-            try:
-                self._stream.close()  # a stopped recording is still a valid file
-            finally:
-                k.quit()
+            self._stream.close()  # a stopped recording is still a valid file
             if not ok and self.frames:
                 print(f"tbsim: recording stopped at step {k.steps} of trial {k.trial + 1}; "
                       f"{self.path} holds the {self.frames} frames so far", file=sys.stderr)
