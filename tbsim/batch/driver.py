@@ -134,3 +134,33 @@ def seeds_of(args: argparse.Namespace) -> list[int | None]:
     if args.seeds is None:
         return [None]
     return list(parse_seeds(args.seeds))
+
+
+def play_from_args(
+    args: argparse.Namespace, pairs: Sequence[tuple[str | None, str | None]]
+) -> tuple[list[PreparedRun], list[GameResult]]:
+    """What `tbsim batch` and `tbsim tournament` share: every seed × (west, east) pairing of the
+    command's scene, run (or resumed) into ``args.out``; failures are listed on stderr."""
+    import sys
+
+    from tbsim.batch.games import prepare
+    from tbsim.batch.specs import RunSpec
+    from tbsim.commands._common import load_scene, parse_sets
+
+    check_batch_args(args)
+    options = parse_sets(args.set)
+    scene = load_scene(args)
+    specs = [RunSpec(file=args.file, scene=scene, seed=seed, west=w, east=e, options=options,
+                     math=args.math or "exact", timeout=args.timeout, paths=tuple(args.path))
+             for seed in seeds_of(args) for w, e in pairs]
+    runs = prepare(specs)
+    results, resumed = run_batch(runs, args.out, jobs=args.jobs, backend=args.backend,
+                                 address=args.address, wall_limit=args.wall_limit,
+                                 retry_failed=args.retry_failed, progress=args.progress)
+    if resumed:
+        print(f"resumed {args.out}: {resumed} games were already there", file=sys.stderr)
+    for r in results:
+        if not r.ok:
+            print(f"{r.west_team} v {r.east_team} seed {r.seed}: {r.status}: {r.error}",
+                  file=sys.stderr)
+    return runs, results

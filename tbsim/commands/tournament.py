@@ -11,10 +11,9 @@ import argparse
 import csv
 import io
 import os
-import sys
 from pathlib import Path
 
-from tbsim.batch.driver import add_batch_options, check_batch_args, run_batch, seeds_of
+from tbsim.batch.driver import add_batch_options, play_from_args
 from tbsim.errors import TbsimError
 
 
@@ -54,28 +53,10 @@ def default_table_path(out: str) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from tbsim.batch.games import prepare
-    from tbsim.batch.specs import RunSpec
     from tbsim.batch.stats import pairing_matrix, standings
-    from tbsim.commands._common import load_scene, parse_sets
 
-    check_batch_args(args)
     teams = parse_teams(args.teams)
-    options = parse_sets(args.set)
-    scene = load_scene(args)
-    pairs = pairings(teams, args.self_play)
-    specs = [RunSpec(file=args.file, scene=scene, seed=seed, west=w, east=e, options=options,
-                     math=args.math or "exact", timeout=args.timeout, paths=tuple(args.path))
-             for seed in seeds_of(args) for w, e in pairs]
-    runs = prepare(specs)
-    results, resumed = run_batch(runs, args.out, jobs=args.jobs, backend=args.backend,
-                                 address=args.address, wall_limit=args.wall_limit,
-                                 retry_failed=args.retry_failed, progress=args.progress)
-    if resumed:
-        print(f"resumed {args.out}: {resumed} games were already there", file=sys.stderr)
-    for r in results:
-        if not r.ok:
-            print(f"{r.west_team} v {r.east_team} seed {r.seed}: {r.status}: {r.error}", file=sys.stderr)
+    _, results = play_from_args(args, pairings(teams, args.self_play))
     table = standings(results, teams)
     print(format_standings(table))
     print()
