@@ -140,3 +140,23 @@ class CircularBody:
         d = sqrt(dx * dx + dy * dy)
         r = self.radius  # type: ignore[attr-defined]
         return 0.0 if d < r else d - r
+
+
+class CentreBody:
+    """Mixin: an object whose closest point from P is the vector to its centre, its radius
+    ignored (balls, bins). Sets ``centre_closest`` so the push loops may inline the distance."""
+
+    centre_closest = True
+
+    def closest_point(self, fx: float, fy: float) -> Vec2:
+        v = Vec2(self.x, self.y)  # type: ignore[attr-defined]
+        v.sub(Vec2(fx, fy))
+        return v
+
+    def closest_dist(self, fx: float, fy: float) -> float:
+        dx = self.x - fx  # type: ignore[attr-defined]
+        dy = self.y - fy  # type: ignore[attr-defined]
+        return sqrt(dx * dx + dy * dy)
+
+    get_center = closest_point
+    center_dist = closest_dist

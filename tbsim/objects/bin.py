@@ -8,13 +8,11 @@ the control system's business. Drawn as three nested square outlines of half-sid
 
 from __future__ import annotations
 
-from math import sqrt
-
-from tbsim.geometry.vec2 import Vec2
+from tbsim.objects.base import CentreBody
 from tbsim.objects.attractor import AttractorSim
 
 
-class BinSim(AttractorSim):
+class BinSim(CentreBody, AttractorSim):
     is_pushable = False
     is_pickupable = False
     java_name = "EDU.gatech.cc.is.simulation.BinSim"
@@ -22,18 +20,6 @@ class BinSim(AttractorSim):
     def bind(self, world) -> None:  # type: ignore[no-untyped-def]
         """Bins take no part in the forage ledger (they are never held)."""
 
-    def closest_point(self, fx: float, fy: float) -> Vec2:
-        v = Vec2(self.x, self.y)
-        v.sub(Vec2(fx, fy))
-        return v
-
-    def closest_dist(self, fx: float, fy: float) -> float:
-        dx = self.x - fx
-        dy = self.y - fy
-        return sqrt(dx * dx + dy * dy)
-
-    get_center = closest_point
-    center_dist = closest_dist
 
     def draw(self, canvas) -> None:  # type: ignore[no-untyped-def]
         self.draw_at(canvas, self.x, self.y)

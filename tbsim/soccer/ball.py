@@ -21,7 +21,7 @@ from tbsim import jmath as jm
 from tbsim.geometry.units import PI, PI2, best_turn_rad
 from tbsim.geometry.vec2 import Vec2
 from tbsim.jrandom import JavaRandom
-from tbsim.objects.base import SimulatedObject
+from tbsim.objects.base import CentreBody, SimulatedObject
 
 if TYPE_CHECKING:
     from tbsim.kernel.world import World
@@ -37,13 +37,12 @@ GOAL_HALF_WIDTH = 0.25
 MAX_TRANSLATION = 0.50  # declared and unused by the original
 
 
-class GolfBallSim(SimulatedObject):
+class GolfBallSim(CentreBody, SimulatedObject):
     """The plain ball (used by ``commdemo.dsc``); also the referee (``SocRef``)."""
 
     is_pushable = True
     is_pickupable = True
     has_dynamics = True
-    centre_closest = True
     java_name = "EDU.gatech.cc.is.simulation.GolfBallSim"
     noisy = False
 
@@ -84,18 +83,7 @@ class GolfBallSim(SimulatedObject):
         return self.state == EAST_SCORE
 
     # -- geometry --------------------------------------------------------------------------
-    def closest_point(self, fx: float, fy: float) -> Vec2:
-        """Vector to the ball's centre (the radius is ignored)."""
-        v = Vec2(self.x, self.y)
-        v.sub(Vec2(fx, fy))
-        return v
-
-    def closest_dist(self, fx: float, fy: float) -> float:
-        dx = self.x - fx
-        dy = self.y - fy
-        return sqrt(dx * dx + dy * dy)
-
-    get_center = closest_point
+    # closest point: the vector to the centre, radius ignored (CentreBody)
 
     # -- pushes and kicks ------------------------------------------------------------------
     def push(self, d: Vec2, v: Vec2) -> None:
