@@ -1,5 +1,6 @@
 """The TBSim kernel: build a world from a scene and step it."""
 
+from tbsim.kernel.context import RunContext
 from tbsim.kernel.control import DONE, ERROR, OK, ControlSystem
 from tbsim.kernel.kernel import DEFAULT_MATH, Kernel
 from tbsim.kernel.loader import ControllerError, build_world
@@ -14,6 +15,7 @@ __all__ = [
     "ControlSystem",
     "ControllerError",
     "Kernel",
+    "RunContext",
     "RunResult",
     "TBDictionary",
     "TrialResult",

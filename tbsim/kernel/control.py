@@ -40,6 +40,9 @@ class ControlSystem:
         ``random.Random(self.seed)``) for any randomness, so that games stay reproducible.
     ``options``
         the scene's ``dictionary`` entries plus command-line ``--set`` values (strings).
+    ``context``
+        the run's :class:`tbsim.kernel.context.RunContext`: ``context.shared_state(key)`` for state
+        Java keeps in ``static`` fields, ``context.java_random(*key)`` for seeded randomness.
     """
 
     #: Robot classes this control system accepts (checked by the kernel); ``None`` accepts any.
@@ -48,6 +51,7 @@ class ControlSystem:
     robot: Any = None
     seed: int = 0
     options: dict[str, str] = {}
+    context: Any = None
 
     def init(self) -> None:
         """Called right after the robot is created. The world is not built yet: use configure()."""

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 from tbsim import jmath
 from tbsim.errors import TbsimError
+from tbsim.kernel.context import RunContext
 from tbsim.kernel.control import DONE
 from tbsim.kernel.loader import ControllerError, build_world, team_traceback
 from tbsim.kernel.results import RunResult, TrialResult
@@ -45,6 +46,7 @@ class Kernel:
         trials: int | None = None,
         options: Mapping[str, str] | None = None,
         plugin_manager: Any = None,
+        context: RunContext | None = None,
     ) -> None:
         if math not in jmath.MODES:
             raise TbsimError(f"unknown math mode {math!r}; choose one of {', '.join(jmath.MODES)}")
@@ -82,6 +84,8 @@ class Kernel:
         self._t_next = 0
         self.steps = 0
         self.result = RunResult(scene.path, self.seed, math)
+        #: what this run owns: math mode, learners, shared (static) state, seeded streams
+        self.context = context if context is not None else RunContext(math=math, seed=self.seed)
 
     # -- lifecycle -------------------------------------------------------------------------
     def _hook(self, name: str, **kwargs: Any) -> None:
@@ -90,11 +94,11 @@ class Kernel:
 
     def start_trial(self) -> World:
         """Build the world for the next trial and call every control system's trial_start()."""
-        jmath.use(self.math)
+        self.context.activate()
         self.trial += 1
         resets = self._seed_resets if self.trial == 0 else None  # `seed` is read on the first load only
         world, self._next_seed = build_world(
-            self.scene, self.registry, self._next_seed, self.options, resets
+            self.scene, self.registry, self._next_seed, self.options, resets, context=self.context
         )
         self.world = world
         # kernel time of the next step: 0 in the first trial, Δ in later ones (spec §3.5)
@@ -151,6 +155,7 @@ class Kernel:
         """Step the current trial until it ends (True) or ``max_steps`` steps ran (False)."""
         world = self.world
         assert world is not None
+        self.context.activate()
         ctrls = world.controllers
         movers = world.movers
         dt = self.timestep

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from tbsim.errors import SourcePos, TbsimError
+from tbsim.kernel.context import RunContext
 from tbsim.kernel.control import ControlSystem
 from tbsim.kernel.world import TBDictionary, World
 from tbsim.plugins.registry import Registry
@@ -67,16 +68,20 @@ def build_world(
     first_seed: int,
     options: Mapping[str, str] | None = None,
     seed_resets: Mapping[int, int] | None = None,
+    context: RunContext | None = None,
 ) -> tuple[World, int]:
     """Create every object and control system; returns the world and the next seed.
 
     The seed counter starts at ``first_seed``; ``seed_resets`` maps an entity index to the value
     a ``seed`` statement standing just before it sets (the first load of a run only, §2.8, §3.5).
+    ``context`` is the run's :class:`RunContext` (a fresh one if not given), reachable as
+    ``world.context`` and every control system's ``context``.
     """
     from tbsim.dsc.model import LinearObjectEntity, ObjectEntity, RobotEntity
 
     settings = scene.settings
     world = World(bounds=tuple(settings.bounds))  # type: ignore[arg-type]
+    world.context = context if context is not None else RunContext(seed=first_seed)
     world.dictionary = TBDictionary(settings.dictionary_map)
     ctl_options = dict(world.dictionary)
     if options:
@@ -102,6 +107,7 @@ def build_world(
             controller.robot = robot
             controller.abstract_robot = robot
             controller.seed = seed
+            controller.context = world.context
             controller.options = dict(ctl_options)
             seed += 1
             try:

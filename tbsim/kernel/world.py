@@ -42,3 +42,5 @@ class World:
     bounds: tuple[float, float, float, float] = (-5.0, 5.0, -5.0, 5.0)
     #: the string options every control system sees: the scene's dictionary plus --set values
     options: dict[str, str] = field(default_factory=dict)
+    #: the run's RunContext (math mode, learners, shared static state, seeded streams)
+    context: Any = None
