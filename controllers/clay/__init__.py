@@ -3,7 +3,7 @@
 A behaviour is a graph of nodes evaluated at the robot's time stamp: perceptual nodes read the
 robot's sensors (:mod:`.soccer`), motor-schema nodes turn them into vectors and combine them
 (:mod:`.combinators`), and the caching rules of :mod:`.node` make every node compute at most
-once per step. SchemaDemo (:mod:`tbsim.controllers.schemademo`) is the worked example. New nodes
+once per step. SchemaDemo (:mod:`tbsim.controllers.soccer.schemademo`) is the worked example. New nodes
 (for instance the forage domain's) subclass the bases in :mod:`.node`.
 """
 

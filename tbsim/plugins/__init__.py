@@ -34,7 +34,7 @@ AUTOLOAD_ENV = "TBSIM_DISABLE_PLUGIN_AUTOLOAD"
 BUILTIN_PLUGINS = (
     "tbsim.soccer.builtins",
     "tbsim.forage.builtins",
-    "tbsim.controllers.stock",
+    "tbsim.controllers.soccer.stock",
     "tbsim.controllers.forage.stock",
     "tbsim.controllers.learning.plugin",
 )

@@ -10,7 +10,7 @@ from tbsim import dsc
 from tbsim.controllers.forage.aaai97 import ForageAAAI97
 from tbsim.controllers.forage.forage import Forage
 from tbsim.controllers.forage.walls import WallsSchemaDemo
-from tbsim.controllers.schemademo import SchemaDemo
+from tbsim.controllers.soccer.schemademo import SchemaDemo
 from tbsim.errors import TbsimError
 from tbsim.kernel import Kernel
 

@@ -179,7 +179,7 @@ def test_plugins_command_lists_names_kinds_and_origins():
 
 
 def test_check_controller_accepts_a_good_team_and_rejects_a_broken_one():
-    from tbsim.controllers.gotoball import GoToBall
+    from tbsim.controllers.soccer.gotoball import GoToBall
     from tbsim.kernel.control import ControlSystem
     from tbsim.testing import check_controller
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from tbsim.controllers.aik_obstacles import (
+from tbsim.controllers.soccer.aik_obstacles import (
     CLEARANCE,
     NEAR,
     WIDE,

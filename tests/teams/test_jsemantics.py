@@ -2,7 +2,7 @@
 
 import math
 
-from tbsim.controllers.jsemantics import (
+from tbsim.controllers.soccer.jsemantics import (
     acos,
     ieee_div,
     java_int,

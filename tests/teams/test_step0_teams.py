@@ -10,7 +10,7 @@ import pytest
 
 from fakerobot import stock_world
 from reference_values import STEP_COMMANDS
-from tbsim.controllers.stock import STOCK_TEAMS
+from tbsim.controllers.soccer.stock import STOCK_TEAMS
 
 
 def play_step0(west: str, east: str):

@@ -12,7 +12,7 @@ import math
 import pytest
 
 from gamekit import new_game
-from tbsim.controllers.stock import STOCK_TEAMS
+from tbsim.controllers.soccer.stock import STOCK_TEAMS
 from tbsim.kernel.control import OK
 
 #: Every stock team plays West once and East once.

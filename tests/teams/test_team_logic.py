@@ -5,11 +5,11 @@ from __future__ import annotations
 import math
 
 from fakerobot import FakeWorld
-from tbsim.controllers.aikhomog import AIKHomoG
-from tbsim.controllers.basicteam import BasicTeam
-from tbsim.controllers.gotoball import GoToBall
-from tbsim.controllers.kechze import Kechze
-from tbsim.controllers.schemademo import SchemaDemo
+from tbsim.controllers.soccer.aikhomog import AIKHomoG
+from tbsim.controllers.soccer.basicteam import BasicTeam
+from tbsim.controllers.soccer.gotoball import GoToBall
+from tbsim.controllers.soccer.kechze import Kechze
+from tbsim.controllers.soccer.schemademo import SchemaDemo
 from tbsim.geometry.units import clip_rad
 from tbsim.kernel.control import OK
 

@@ -8,11 +8,11 @@ from __future__ import annotations
 
 from tbsim.plugins import hookimpl
 
-from tbsim.controllers.aikhomog import AIKHomoG
-from tbsim.controllers.basicteam import BasicTeam
-from tbsim.controllers.gotoball import GoToBall
-from tbsim.controllers.kechze import Kechze
-from tbsim.controllers.schemademo import SchemaDemo
+from tbsim.controllers.soccer.aikhomog import AIKHomoG
+from tbsim.controllers.soccer.basicteam import BasicTeam
+from tbsim.controllers.soccer.gotoball import GoToBall
+from tbsim.controllers.soccer.kechze import Kechze
+from tbsim.controllers.soccer.schemademo import SchemaDemo
 
 #: .dsc name → control-system class, in the spec's priority order.
 STOCK_TEAMS = {

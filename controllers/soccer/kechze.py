@@ -28,7 +28,7 @@ from tbsim.geometry.units import PI, PI2
 from tbsim.geometry.vec2 import Vec2
 from tbsim.kernel.control import OK, ControlSystem
 
-from tbsim.controllers.jsemantics import NAN, ieee_div, java_max, java_min
+from tbsim.controllers.soccer.jsemantics import NAN, ieee_div, java_max, java_min
 
 GOAL_WIDTH = 0.4
 BALL_RADIUS = 0.02

@@ -15,7 +15,7 @@ whether it is the team's *ball handler* (no teammate is clearly better placed fo
   *negated* free-goal heading (a quirk of the original, kept).
 
 The side comes from the opponents' goal vector at configure time. Obstacles for the free
-direction live in :mod:`tbsim.controllers.aik_obstacles`. Exactness notes: teammate and opponent
+direction live in :mod:`tbsim.controllers.soccer.aik_obstacles`. Exactness notes: teammate and opponent
 vectors are turned into centre vectors by ``clone`` + ``setr(r + 0.06)`` (never by hand), and the
 teammate centres are computed once per step and shared by the handler test, the field and the
 free direction (the sensors return equal values on every call within a step, and the original
@@ -31,13 +31,13 @@ from tbsim.geometry.units import PI, PI2
 from tbsim.geometry.vec2 import Vec2
 from tbsim.kernel.control import OK, ControlSystem
 
-from tbsim.controllers.aik_obstacles import (
+from tbsim.controllers.soccer.aik_obstacles import (
     Obstacle,
     angle_a,
     free_direction,
     obstacle_list_text,
 )
-from tbsim.controllers.jsemantics import acos, ieee_div, java_int, rad_to_deg_int
+from tbsim.controllers.soccer.jsemantics import acos, ieee_div, java_int, rad_to_deg_int
 
 FIELD_WIDTH = 1.525
 FIELD_LENGTH = 2.74

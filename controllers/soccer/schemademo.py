@@ -38,7 +38,7 @@ from tbsim.controllers.clay import (
 )
 from tbsim.kernel.control import OK, ControlSystem
 
-log = logging.getLogger("tbsim.controllers.schemademo")
+log = logging.getLogger("tbsim.controllers.soccer.schemademo")
 
 #: Display texts per state (for the GUI's robot-state view).
 _BEHIND_TEXT = "get behind ball"

@@ -18,7 +18,7 @@ from tbsim import jmath as jm
 from tbsim.geometry.units import PI
 from tbsim.geometry.vec2 import Vec2
 
-from tbsim.controllers.jsemantics import acos, cos, rad_to_deg_int
+from tbsim.controllers.soccer.jsemantics import acos, cos, rad_to_deg_int
 
 RADIUS = 0.06
 #: Clearance radius round a player: (0.06 + 0.06) + 0.02 = 0.13999999999999999 (not 0.14).
