@@ -39,3 +39,13 @@ def tbsim_step_end(kernel):  # type: ignore[no-untyped-def]
 @hookspec
 def tbsim_trial_end(kernel, trial, result):  # type: ignore[no-untyped-def]
     """Trial ``trial`` ended; ``result`` is its :class:`tbsim.kernel.TrialResult`."""
+
+
+@hookspec
+def tbsim_report_lines(report):  # type: ignore[no-untyped-def]
+    """Text lines ``tbsim run`` prints for one trial, from the trial's ``report`` dict.
+
+    Each domain (soccer, forage, ...) formats the keys its own objects put in the report and
+    returns a list of lines, or ``None`` when the report holds nothing of its own; the command
+    line prints every domain's lines and knows no domain itself.
+    """
