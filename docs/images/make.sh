@@ -6,6 +6,19 @@ cd "$(dirname "$0")/../.."
 python3 -m tbsim snapshot descriptions/robocup.dsc docs/images/stock-game-kickoff.png
 python3 -m tbsim snapshot descriptions/robocup.dsc docs/images/stock-game-450s.png --step 9000
 
+# The HTML replay of the stock game in headless Chromium, with robot ids and trails on, at 450 s.
+if command -v chromium >/dev/null; then
+    tmp=$(mktemp -d)
+    python3 -m tbsim run descriptions/robocup.dsc --record "$tmp/stock.html" --quiet
+    chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking \
+        --disable-component-update --disable-sync --hide-scrollbars --user-data-dir="$tmp/profile" \
+        --window-size=830,560 --virtual-time-budget=8000 --screenshot=docs/images/replay-page.png \
+        "file://$tmp/stock.html#t=450000&ids&trails" 2>/dev/null
+    rm -rf "$tmp"
+else
+    echo "make.sh: chromium missing; replay-page.png not remade" >&2
+fi
+
 if ! command -v Xvfb >/dev/null || ! command -v import >/dev/null; then
     echo "make.sh: Xvfb or ImageMagick missing; viewer-window.png not remade" >&2
     exit 0

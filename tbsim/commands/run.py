@@ -20,8 +20,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--frames", metavar="DIR", help="write an SVG frame every --every steps into DIR")
     p.add_argument("--every", type=int, default=1, metavar="K",
                    help="frame interval in steps (for --frames and --record)")
-    p.add_argument("--record", metavar="OUT.gif|OUT.mp4",
-                   help="record the run as an animated GIF (needs Pillow) or MP4 (needs imageio-ffmpeg)")
+    p.add_argument("--record", metavar="OUT.html|OUT.gif|OUT.mp4",
+                   help="record the run as a self-contained HTML replay, an animated GIF (needs Pillow) "
+                        "or an MP4 (needs imageio-ffmpeg)")
     p.add_argument("--fps", type=float, metavar="F",
                    help="frames per second of the recording (default: real time)")
     p.add_argument("--gui", action="store_true", help="watch the run in the viewer window")
@@ -41,6 +42,12 @@ def run(args: argparse.Namespace) -> int:
         result = watch(args, autostart=True)
         if result is None:  # the window was closed before the run ended
             return 0
+    elif args.record and args.record.lower().endswith(".html"):
+        from tbsim.render.replay import ReplayRecorder
+
+        if args.fps is not None:
+            raise TbsimError("--fps applies to GIF and MP4 recordings; an HTML replay has its own speed control")
+        result = ReplayRecorder(make_kernel(args), args.record, every=args.every).run()
     elif args.record:
         from tbsim.render.record import Recorder
 

@@ -153,7 +153,7 @@ class Recorder:
         self.width = int(width)
         ext = os.path.splitext(path)[1].lower()
         if ext not in (".gif", ".mp4"):
-            raise TbsimError(f"--record {path}: the file name must end in .gif or .mp4")
+            raise TbsimError(f"--record {path}: the file name must end in .html, .gif or .mp4")
         self.kind = ext[1:]
         if fps is None:
             fps = 1000.0 / (kernel.timestep * self.every)  # real time

@@ -285,16 +285,17 @@ class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
     # -- drawing ---------------------------------------------------------------------------
     def draw(self, canvas) -> None:  # type: ignore[no-untyped-def]
         """TeamBots' look: a disc in quarters, the quarter starting at the heading and its opposite
-        in the first colour, the other two in the second, and a black line along the heading."""
+        in the first colour, the other two in the second, and a black line along the heading.
+        Each quarter is a fan of six segments; the rim's 24 points are computed once."""
         from math import cos, sin, pi
 
-        from tbsim.render.scene import wedge_points
-
         x, y, st = self.x, self.y, self.st
-        half_pi = 0.5 * pi
+        centre = (x, y)
+        rim = [(x + RADIUS * cos(a), y + RADIUS * sin(a))
+               for a in [st + j * (pi / 12.0) for j in range(25)]]
+        fg, bg = self.fg, self.bg
+        polygon = canvas.polygon
         for k in range(4):
-            a = st + k * half_pi
-            colour = self.fg if k % 2 == 0 else self.bg
-            canvas.polygon(wedge_points(x, y, RADIUS, a, a + half_pi, 6), colour, None)
+            polygon([centre, *rim[6 * k:6 * k + 7]], fg if k % 2 == 0 else bg, None)
         canvas.line(x, y, x + RADIUS * cos(st), y + RADIUS * sin(st), 0x000000, 1.0)
 

@@ -97,7 +97,7 @@ def test_mp4_without_imageio_names_the_extra(tmp_path, small_scene, monkeypatch,
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--record", "out.avi"], "must end in .gif or .mp4"),
+    (["--record", "out.avi"], "must end in .html, .gif or .mp4"),
     (["--record", "out.gif", "--fps", "0"], "frame rate must be positive"),
     (["--fps", "10"], "--fps applies to --record only"),
     (["--record", "out.gif", "--gui"], "choose one of"),
