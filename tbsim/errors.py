@@ -50,6 +50,30 @@ class TbsimError(Exception):
         return self.format()
 
 
+class TbsimErrors(TbsimError):
+    """Several independent problems found at once (e.g. every unknown class of a scene), each
+    reported at its own position; the exit status is the first one's."""
+
+    def __init__(self, errors: "list[TbsimError]") -> None:
+        if not errors:
+            raise ValueError("TbsimErrors needs at least one error")
+        first = errors[0]
+        super().__init__(f"{len(errors)} problems; the first: {first.message}", first.pos, first.source_line)
+        self.errors = list(errors)
+        self.exit_status = first.exit_status
+
+    def format(self) -> str:
+        return "\n".join(e.format() for e in self.errors)
+
+
+def raise_all(errors: "list[TbsimError]") -> None:
+    """Raise nothing, the one error, or all of them together."""
+    if len(errors) == 1:
+        raise errors[0]
+    if errors:
+        raise TbsimErrors(errors)
+
+
 @dataclass(frozen=True, slots=True)
 class TbsimWarning:
     """A deviation or oddity worth telling the user about; it never stops a run unless --strict."""

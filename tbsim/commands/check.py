@@ -1,8 +1,11 @@
-"""``tbsim check FILE... [--strict] [--json]``: parse .dsc files and give a verdict for each.
+"""``tbsim check FILE... [--strict] [--json] [--path DIR] [--syntax-only]``: will these scenes run?
 
-One verdict per file: ``FILE: ok (N entities)`` followed by its warnings (indented), or its error
-as ``FILE:LINE:COL: error: message`` with the line and a caret. Exit 0 when every file parsed,
-2 otherwise. ``--json`` prints the parsed models instead.
+One verdict per file: ``FILE: ok (N entities)`` followed by its warnings (indented), or its errors
+as ``FILE:LINE:COL: error: message`` with the line and a caret. Beyond parsing, every class name is
+resolved as ``tbsim run`` would (plugins, ``--path`` directories, the domain directory), and
+**every** class that cannot be loaded is reported at once, with the closest registered names;
+``--syntax-only`` stops after parsing. Exit 0 when every file passed, 2 otherwise. ``--json``
+prints the parsed models, or the errors, instead.
 """
 
 from __future__ import annotations
@@ -13,7 +16,7 @@ import sys
 from typing import Any
 
 from tbsim.dsc import load
-from tbsim.errors import TbsimError
+from tbsim.errors import TbsimError, TbsimErrors
 
 
 def register(subparsers: Any) -> None:
@@ -25,6 +28,12 @@ def register(subparsers: Any) -> None:
     parser.add_argument("files", nargs="+", metavar="FILE", help=".dsc files to check")
     parser.add_argument("--strict", action="store_true", help="treat warnings as errors")
     parser.add_argument("--json", action="store_true", help="print the parsed scenes as JSON")
+    parser.add_argument("--syntax-only", action="store_true",
+                        help="only parse; do not check that every class name can be loaded")
+    parser.add_argument(
+        "--path", action="append", default=[], metavar="DIR",
+        help="directory whose modules may provide control systems, as for tbsim run (repeatable)",
+    )
     parser.add_argument(
         "--block-comments",
         action="store_true",
@@ -41,6 +50,11 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     failed = 0
     results: list[dict[str, Any]] = []
+    registry = None
+    if not args.syntax_only:
+        from tbsim.plugins import build_registry, make_plugin_manager
+
+        registry = build_registry(make_plugin_manager(), paths=args.path)
     for name in args.files:
         try:
             scene = load(
@@ -49,17 +63,22 @@ def run(args: argparse.Namespace) -> int:
                 block_comments=args.block_comments,
                 skip_extra_args=args.skip_extra_args,
             )
+            if registry is not None:
+                from tbsim.errors import raise_all
+                from tbsim.kernel.loader import unresolved_classes
+
+                raise_all(unresolved_classes(scene, registry))
         except TbsimError as exc:
             failed += 1
+            errors = exc.errors if isinstance(exc, TbsimErrors) else [exc]
             if args.json:
-                pos = exc.pos
-                where = {"file": pos.file, "line": pos.line, "col": pos.col} if pos else None
-                results.append({"path": name, "ok": False, "error": exc.message, "pos": where})
+                found = [{"error": e.message, "pos": _where(e)} for e in errors]
+                results.append({"path": name, "ok": False, "error": errors[0].message,
+                                "pos": _where(errors[0]), "errors": found})
                 print(exc.format(), file=sys.stderr)
-            elif exc.pos is None:
-                print(f"{name}: error: {exc.message}")
             else:
-                print(exc.format())
+                for e in errors:
+                    print(e.format() if e.pos is not None else f"{name}: error: {e.message}")
             continue
         if args.json:
             results.append({"ok": True, **scene.to_json_dict()})
@@ -74,6 +93,11 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(results if len(results) != 1 else results[0], indent=2))
     return 2 if failed else 0
+
+
+def _where(e: TbsimError) -> dict[str, Any] | None:
+    pos = e.pos
+    return {"file": pos.file, "line": pos.line, "col": pos.col} if pos else None
 
 
 def _indent(text: str) -> str:

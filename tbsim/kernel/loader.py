@@ -13,7 +13,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from tbsim.errors import SourcePos, TbsimError
+from tbsim.errors import SourcePos, TbsimError, raise_all
 from tbsim.kernel.context import RunContext
 from tbsim.kernel.control import ControlSystem
 from tbsim.kernel.world import TBDictionary, World
@@ -94,11 +94,12 @@ def build_world(
             f"{len(scene.entities)} objects: TeamBots loads at most {MAX_OBJECTS}",
             scene.entities[MAX_OBJECTS].pos,
         )
+    raise_all(unresolved_classes(scene, registry))
     resets = seed_resets or {}
     for ident, e in enumerate(scene.entities):
         seed = resets.get(ident, seed)
         if isinstance(e, RobotEntity):
-            factory = registry.resolve("robot", e.robot_class, e.pos, _source_line(scene, e.pos))
+            factory = registry.resolve("robot", e.robot_class, e.pos)  # checked above
             robot = factory()
             robot.init(e.x, e.y, e.theta, 0.0, e.fg, e.bg, e.vision_class, ident, seed)
             seed += 1
@@ -124,7 +125,7 @@ def build_world(
             world.controllers.append(controller)
             robot_lines.append((controller, e))
         elif isinstance(e, LinearObjectEntity):
-            factory = registry.resolve("object", e.class_name, e.pos, _source_line(scene, e.pos))
+            factory = registry.resolve("object", e.class_name, e.pos)  # checked above
             obj = factory()
             if not hasattr(obj, "init_linear"):
                 raise TbsimError(
@@ -137,7 +138,7 @@ def build_world(
             seed += 1
             world.objects.append(obj)
         elif isinstance(e, ObjectEntity):
-            factory = registry.resolve("object", e.class_name, e.pos, _source_line(scene, e.pos))
+            factory = registry.resolve("object", e.class_name, e.pos)  # checked above
             obj = factory()
             obj.init(e.x, e.y, e.theta, e.radius, e.fg, e.bg, e.vision_class, ident, seed)
             seed += 1
@@ -185,12 +186,21 @@ def _accepts(control: object, robot: object) -> bool:
 
 
 def _make_controller(registry: Registry, robot: object, e: "RobotEntity", scene: "Scene") -> Any:
-    """Resolve and create a robot line's control system, the way Java's class path found it.
+    """Resolve and create a robot line's control system (see :func:`_control_factory`)."""
+    factory = _control_factory(registry, robot, e, scene)
+    controller = factory()
+    _check_controller(controller, robot, e, scene)
+    return controller
+
+
+def _control_factory(registry: Registry, robot: object, e: "RobotEntity", scene: "Scene") -> Any:
+    """Find a robot line's control-system factory, the way Java's class path found the class.
 
     TeamBots ran from a domain's directory, whose classes made up the default package, so a bare
     name is first looked up as ``<directory of the .dsc>.<name>`` (``ForageAAAI97.forage``). If
     the class found is for another robot type, a class of the same bare name that some domain
-    registered (``Walls.SchemaDemo``) and that fits the robot is used instead.
+    registered (``Walls.SchemaDemo``) and that fits the robot is used instead. ``robot`` may be
+    the robot or its class.
     """
     name = e.control_class
     bare = "." not in name
@@ -201,29 +211,90 @@ def _make_controller(registry: Registry, robot: object, e: "RobotEntity", scene:
         if domain.isidentifier() and qualified in registry.names("control"):
             factory = registry.lookup("control", qualified)
     if factory is None:
-        factory = registry.resolve("control", name, e.control_pos, _source_line(scene, e.control_pos))
-    if bare and not _accepts(factory, robot):
+        factory = registry.resolve("control", name, e.control_pos)
+    if bare and not _accepts(_class_of(factory), robot):
         for other in registry.names("control"):
             if other.rsplit(".", 1)[-1] == name and "." in other:
                 candidate = registry.lookup("control", other)
-                if candidate is not None and _accepts(candidate, robot):
+                if candidate is not None and _accepts(_class_of(candidate), robot):
                     factory = candidate
                     break
-    controller = factory()
-    _check_controller(controller, robot, e, scene)
-    return controller
+    return factory
+
+
+def _class_of(factory: Any) -> Any:
+    """The class a registered factory makes (a lazy factory imports it), else the factory itself."""
+    resolve = getattr(factory, "resolve", None)
+    return resolve() if callable(resolve) else factory
+
+
+def unresolved_classes(scene: "Scene", registry: Registry) -> list[TbsimError]:
+    """Every class name of ``scene`` that cannot be loaded, each as an error at its position.
+
+    Resolves exactly as :func:`build_world` does (registry, ``--path`` directories, the domain
+    directory's default package) and checks that each control system fits its robot, without
+    creating anything, so ``tbsim check`` and ``tbsim run`` report all problems at once.
+    """
+    from tbsim.dsc.model import LinearObjectEntity, ObjectEntity, RobotEntity
+
+    errors: list[TbsimError] = []
+    for e in scene.entities:
+        try:
+            if isinstance(e, RobotEntity):
+                robot = None
+                try:
+                    robot = _class_of(registry.resolve("robot", e.robot_class, e.pos))
+                except TbsimError as exc:
+                    errors.append(exc)
+                if robot is not None:
+                    control = _class_of(_control_factory(registry, robot, e, scene))
+                    if isinstance(control, type):
+                        _check_controller_class(control, robot, e, scene)
+                else:
+                    registry.resolve("control", e.control_class, e.control_pos)
+            elif isinstance(e, (LinearObjectEntity, ObjectEntity)):
+                registry.resolve("object", e.class_name, e.pos)
+        except TbsimError as exc:
+            errors.append(exc)
+    unique: dict[str, TbsimError] = {}
+    repeats: dict[str, list[int]] = {}
+    for exc in errors:  # one report per distinct problem, at its first line
+        first = unique.setdefault(exc.message, exc)
+        if first is not exc and exc.pos is not None:
+            repeats.setdefault(exc.message, []).append(exc.pos.line)
+    errors = []
+    for message, exc in unique.items():
+        lines = repeats.get(message)
+        if lines:
+            also = ", ".join(str(n) for n in lines)
+            exc = TbsimError(f"{message} (also on line{'s' if len(lines) > 1 else ''} {also})", exc.pos)
+        if exc.source_line is None:  # the excerpt is read only for what is reported
+            exc.source_line = _source_line(scene, exc.pos)
+        errors.append(exc)
+    return errors
 
 
 def _check_controller(controller: object, robot: object, e: "RobotEntity", scene: "Scene") -> None:
     if not isinstance(controller, ControlSystem):
-        raise TbsimError(
-            f"class conflict for '{e.control_class}': it is not a control system",
-            e.control_pos,
-            _source_line(scene, e.control_pos),
-        )
-    wanted = getattr(controller, "robot_kind", None)
-    have = getattr(robot, "robot_kind", None)
-    if not _accepts(controller, robot):
+        raise _not_a_control_system(e, scene)
+    _check_controller_class(type(controller), robot, e, scene)
+
+
+def _not_a_control_system(e: "RobotEntity", scene: "Scene") -> TbsimError:
+    return TbsimError(
+        f"class conflict for '{e.control_class}': it is not a control system",
+        e.control_pos,
+        _source_line(scene, e.control_pos),
+    )
+
+
+def _check_controller_class(control: type, robot: object, e: "RobotEntity", scene: "Scene") -> None:
+    """A control-system class must be a ControlSystem written for this robot's type."""
+    if not issubclass(control, ControlSystem):
+        raise _not_a_control_system(e, scene)
+    if not _accepts(control, robot):
+        wanted = getattr(control, "robot_kind", None)
+        have = getattr(robot, "robot_kind", None)
         raise TbsimError(
             f"class conflict for '{e.control_class}': it is a control system for {wanted} robots, "
             f"but {e.robot_class} is a {have} robot",

@@ -13,6 +13,7 @@ Skipped when ``../shared/corpus`` is absent.
 from __future__ import annotations
 
 import collections
+import re
 from pathlib import Path
 
 import pytest
@@ -75,10 +76,14 @@ def test_corpus_scenes_run_or_fail_with_the_unknown_class_error(capsys):
             result = Kernel(scene, registry=registry, timeout=5000,
                             trials=min(2, max(1, scene.settings.trials))).run()
         except TbsimError as exc:
+            errors = getattr(exc, "errors", [exc])
+            reported = {m.group(1) for e in errors for m in [re.search(r"class '([^']+)'", e.message)] if m}
             if not unknown:
                 problems.append(f"{rel}: all classes known, but: {exc.message}")
-            elif not exc.message.startswith("unable to find"):
-                problems.append(f"{rel}: expected the unknown-class error, got: {exc.message}")
+            elif not all(e.message.startswith("unable to find") for e in errors):
+                problems.append(f"{rel}: expected only unknown-class errors, got: {exc.message}")
+            elif reported != set(unknown):
+                problems.append(f"{rel}: reported {sorted(reported)}, but {sorted(set(unknown))} are unknown")
             elif all(_is_teambots(n) for n in unknown):
                 counts["unknown class (TeamBots 2.0e, not in tbsim)"] += 1
                 missing_teambots.update(set(unknown))
