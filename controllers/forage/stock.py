@@ -2,7 +2,8 @@
 
 TeamBots ran each domain from its own directory, whose classes formed the default package, so two
 domains can both have a class ``forage`` (or ``SchemaDemo``). tbsim registers them qualified by
-the domain directory (``Forage.forage``, ``ForageAAAI97.forage``, ``Walls.SchemaDemo``); the
+the domain directory (``Forage.forage``, ``ForageAAAI97.forage``; the Walls domain's
+``Walls.SchemaDemo`` is in :mod:`tbsim.controllers.walls.stock`); the
 loader resolves a bare name first in the scene file's directory's domain, and falls back to a
 same-named domain class that fits the robot (see :mod:`tbsim.kernel.loader`). ``forage`` alone is
 the Forage domain's team.
@@ -12,14 +13,12 @@ from __future__ import annotations
 
 from tbsim.controllers.forage.aaai97 import ForageAAAI97
 from tbsim.controllers.forage.forage import Forage
-from tbsim.controllers.forage.walls import WallsSchemaDemo
 from tbsim.plugins import hookimpl
 
 #: registered name → (control-system class, aliases)
 FORAGE_TEAMS = {
     "Forage.forage": (Forage, ("forage",)),
     "ForageAAAI97.forage": (ForageAAAI97, ()),
-    "Walls.SchemaDemo": (WallsSchemaDemo, ()),
 }
 
 

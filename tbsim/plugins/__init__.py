@@ -36,6 +36,10 @@ BUILTIN_PLUGINS = (
     "tbsim.forage.builtins",
     "tbsim.controllers.soccer.stock",
     "tbsim.controllers.forage.stock",
+    "tbsim.roads.builtins",
+    "tbsim.controllers.roads.stock",
+    "tbsim.controllers.book.stock",
+    "tbsim.controllers.walls.stock",
     "tbsim.controllers.learning.plugin",
 )
 
