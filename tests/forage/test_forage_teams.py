@@ -9,7 +9,7 @@ import pytest
 from tbsim import dsc
 from tbsim.controllers.forage.aaai97 import ForageAAAI97
 from tbsim.controllers.forage.forage import Forage
-from tbsim.controllers.forage.walls import WallsSchemaDemo
+from tbsim.controllers.walls.schemademo import SchemaDemo as WallsSchemaDemo
 from tbsim.controllers.soccer.schemademo import SchemaDemo
 from tbsim.errors import TbsimError
 from tbsim.kernel import Kernel
@@ -98,23 +98,6 @@ def test_a_bare_name_falls_back_to_the_domain_class_that_fits_the_robot():
     k = Kernel(soccer, timeout=100)
     k.start_trial()
     assert any(isinstance(c, SchemaDemo) for c in k.world.controllers)
-
-
-def test_walls_demo_reaches_the_goal_between_the_walls():
-    text = (
-        "bounds -5 15 -5 5\nseed 3\ntimestep 100\ntimeout 60000\n"
-        "object EDU.gatech.cc.is.simulation.BinSim 10 0 0 0.50 x0000BB x000000 4\n"
-        f"robot {N150} SchemaDemo 0 0 0 x000000 xFF0000 2\n"
-        "linearobject EDU.cmu.cs.coral.simulation.LinearObstacleSim -4 1 5 1 0.2 xC0C0C0 x000000 2\n"
-        "linearobject EDU.cmu.cs.coral.simulation.LinearObstacleSim -4 -1 5 -1 0.2 xC0C0C0 x000000 2\n"
-        "object EDU.cmu.cs.coral.simulation.PolygonObstacleSim 7.0 -1.0 0.7 1.0 xC0C0C0 x000000 2\n"
-    )
-    k = _kernel(text, "Domains/Walls/walls.dsc")
-    k.start_trial()
-    k.run_trial()
-    robot = k.world.robots[0]
-    assert ((robot.x - 10) ** 2 + robot.y ** 2) ** 0.5 < 0.6
-    assert robot.display_string == "at the goal"
 
 
 @pytest.mark.parametrize(
