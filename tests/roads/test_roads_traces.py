@@ -1,7 +1,8 @@
 """roads.dsc and kuwait.dsc against TeamBots 2.0e traces (tests/roads/data/README.md).
 
 Every van's position and body heading, every 10 (roads) or 20 (kuwait) steps, must equal the
-Java run's bit for bit; kuwait's trace also holds the five people (pushable attractors). The
+Java run's bit for bit; kuwait's trace also holds the five people (pushable attractors), and
+vanpush (tbsim's own scene) the pushed attractor and person. The
 vans' noise schema draws its start from Java's unseeded ``Math.random()``, but with gain 0 it
 cannot change the course, so the whole trace is deterministic whatever tbsim draws.
 """
@@ -18,7 +19,7 @@ from tests.roads.trace_kit import read_trace, replay
 DATA = Path(__file__).parent / "data"
 
 
-@pytest.mark.parametrize("name", ["roads", "kuwait"])
+@pytest.mark.parametrize("name", ["roads", "kuwait", "vanpush"])
 def test_vans_follow_the_teambots_trace_exactly(name):
     assert replay(DATA / "Roads" / f"{name}.dsc", DATA / f"{name}.trace") == []
 
@@ -32,6 +33,11 @@ def test_the_trace_covers_roads_terrain_and_waypoint_rounds():
     _, kuwait = read_trace(DATA / "kuwait.trace")
     headings = {round(f[53][2], 1) for f in kuwait.values()}
     assert len(headings) > 3  # gorescue2 turned for several waypoints
+    _, push = read_trace(DATA / "vanpush.trace")
+    first, last = push[min(push)], push[max(push)]
+    assert first[0] != last[0] and first[1] != last[1]  # both people were pushed
+    assert last[5][0] == push[100][5][0] > 90  # van 5 stopped on the impassable strip at x = 95
+    assert first[6][2] != last[6][2]  # van 6 swirled round the obstacle (and got stuck on it)
 
 
 def test_console_lines_go_to_the_log_in_teambots_order(caplog):
