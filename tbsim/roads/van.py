@@ -249,8 +249,17 @@ class RescueVanSim(N150Sensors, RobotCommon, CircularBody, SimulatedObject):
 
     # -- object protocol -----------------------------------------------------------------------
     def draw(self, canvas) -> None:  # type: ignore[no-untyped-def]
-        c = jm.cos(self.st)
-        s = jm.sin(self.st)
+        """The body outline at its true size, nose along the heading."""
+        self._draw_body(canvas, 1.0)
+
+    def draw_icon(self, canvas) -> None:  # type: ignore[no-untyped-def]
+        """TeamBots' ``view_icons`` drawing: the outline at 5 pixels per metre, whatever the zoom
+        (a van is a speck on kuwait.dsc's 32 km map otherwise)."""
+        self._draw_body(canvas, 5.0 * canvas.scale)
+
+    def _draw_body(self, canvas, k: float) -> None:  # type: ignore[no-untyped-def]
+        c = k * jm.cos(self.st)
+        s = k * jm.sin(self.st)
         x = self.x
         y = self.y
         canvas.polygon([(x + bx * c - by * s, y + bx * s + by * c) for bx, by in BODY], self.fg, self.bg)

@@ -70,3 +70,15 @@ def test_a_van_on_impassable_terrain_stops_and_the_report_says_so():
 
 def test_report_lines_ignore_other_domains():
     assert tbsim_report_lines({"west": 1, "east": 0}) is None
+
+
+def test_the_icon_is_five_pixels_per_metre():
+    from tbsim.render.canvas import RecordingCanvas
+
+    world = make_world([VAN])
+    van = world.objects[0]
+    canvas = RecordingCanvas(scale=48.0)  # kuwait.dsc: 32 km on 664 pixels
+    van.draw(canvas)
+    van.draw_icon(canvas)
+    (_, body, *_), (_, icon, *_) = canvas.calls
+    assert body[1] == (2.4, 0.8) and icon[1] == (2.4 * 240.0, 0.8 * 240.0)
