@@ -73,6 +73,10 @@ class SimpleN150Sim(N150Sensors, RobotCommon, CircularBody, SimulatedObject):
     GRIPPER_CAPTURE_RADIUS = GRIPPER_CAPTURE_RADIUS
 
     radius = RADIUS
+    #: whether draw() shows the vision arc (CaptureSim's is commented out in TeamBots)
+    draws_vision_arc = True
+    #: whether terrain under the robot scales its speed (CaptureSim ignores terrain)
+    feels_terrain = True
 
     def __init__(self) -> None:
         self.x = 0.0
@@ -118,7 +122,7 @@ class SimpleN150Sim(N150Sensors, RobotCommon, CircularBody, SimulatedObject):
         obstacles = [o for o in others if o.is_obstacle]
         self._circles = [o for o in obstacles if getattr(o, "circular", False)]
         self._shapes = [(o, reach_box(o)) for o in obstacles if not getattr(o, "circular", False)]
-        self._terrain = [o for o in others if not o.is_obstacle and o.is_terrain]
+        self._terrain = [o for o in others if not o.is_obstacle and o.is_terrain and self.feels_terrain]
         # (pushable, whether its closest point is its centre: then |x − ppx| bounds it from below)
         self._pushables = [(o, bool(getattr(o, "closest_is_center", False)))
                            for o in others if o.is_pushable]
@@ -316,7 +320,21 @@ class SimpleN150Sim(N150Sensors, RobotCommon, CircularBody, SimulatedObject):
         canvas.circle(x, y, RADIUS, self.fg, self.fg)
         t = self.turret
         canvas.line(x, y, x + RADIUS * jm.cos(t), y + RADIUS * jm.sin(t), self.bg, 2.0)
-        # the vision arc: (int)(turret in degrees) − 50 … + 50
+        if self.draws_vision_arc:
+            self._draw_vision_arc(canvas)
+        st = self.st
+        half = RADIUS / 2.0
+        canvas.line(x, y, x + half * jm.cos(st), y + half * jm.sin(st), self.bg, 1.0)
+        held = self.in_gripper
+        if held is not None and hasattr(held, "draw_at"):
+            gx, gy = self.gripper_point()
+            held.draw_at(canvas, gx, gy)
+
+    def _draw_vision_arc(self, canvas) -> None:  # type: ignore[no-untyped-def]
+        """The vision arc: (int)(turret in degrees) − 50 … + 50, at the vision range."""
+        x = self.x
+        y = self.y
+        t = self.turret
         centre = int(t * 360.0 / PI2)
         pts = []
         for k in range(centre - VISION_FOV_DEG // 2, centre + VISION_FOV_DEG // 2 + 1, 5):
@@ -328,13 +346,6 @@ class SimpleN150Sim(N150Sensors, RobotCommon, CircularBody, SimulatedObject):
         else:
             for (x1, y1), (x2, y2) in zip(pts, pts[1:]):
                 canvas.line(x1, y1, x2, y2, self.bg, 1.0)
-        st = self.st
-        half = RADIUS / 2.0
-        canvas.line(x, y, x + half * jm.cos(st), y + half * jm.sin(st), self.bg, 1.0)
-        held = self.in_gripper
-        if held is not None and hasattr(held, "draw_at"):
-            gx, gy = self.gripper_point()
-            held.draw_at(canvas, gx, gy)
 
     @property
     def num(self) -> int:

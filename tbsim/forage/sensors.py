@@ -65,6 +65,7 @@ class N150Sensors:
     id: int
     vision_class: int
     in_gripper: Any
+    VISION_RANGE = VISION_RANGE
 
     def _init_sensors(self) -> None:
         self.obstacle_range = OBSTACLE_RANGE
@@ -176,7 +177,7 @@ class N150Sensors:
             py = self.y
             turret = self.turret
             seen = []
-            lim = VISION_RANGE
+            lim = self.VISION_RANGE  # 1.4 m; CaptureSim sees 30 m
             candidates = self._vision_groups.get(channel, ())
             if channel == -1:
                 candidates = self._centred  # put-downs join class −1: look at everything
