@@ -35,9 +35,11 @@ BUILTIN_PLUGINS = (
     "tbsim.soccer.builtins",
     "tbsim.forage.builtins",
     "tbsim.ctf.builtins",
+    "tbsim.network.builtins",
     "tbsim.controllers.soccer.stock",
     "tbsim.controllers.forage.stock",
     "tbsim.controllers.ctf.stock",
+    "tbsim.controllers.network.stock",
     "tbsim.controllers.learning.plugin",
 )
 

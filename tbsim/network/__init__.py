@@ -1,0 +1,1 @@
+"""The Network domain (TeamBots' ``Domains/Network``): ``NetNodeSim``, a motionless radio node."""
