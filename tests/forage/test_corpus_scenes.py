@@ -33,8 +33,8 @@ TEAMBOTS_DEFAULT_PACKAGE = frozenset({
     "DoogHeteroG", "DoogHomoG", "FemmeBotsHeteroG", "GoToBall", "JunTeamHeteroG", "Kechze",
     "LoneForwardTeamHomoG", "MattiHetero", "PermHomoG", "SchemaDemo", "SchemaNewHetero",
     "SibHeteroG",
-    "forage", "GainsDemo", "GainsDemo2", "capturered", "captureblue", "harrassblue",
-    "ControlCye", "DumbNodeGen", "goeast", "CyeBallNoiseSim",
+    "forage", "GainsDemo", "GainsDemo2",
+    "ControlCye", "goeast", "CyeBallNoiseSim",
 })
 
 
