@@ -5,7 +5,8 @@ six noise nodes' first timer and heading). tbsim's stand-in for it is one stream
 by all robots, so giving the run ``java.util.Random(1)`` there makes the *whole* game
 deterministic on both sides: every robot's position, steering and turret heading and what it
 holds, every moved flag's position and every display string at 130 snapshots (every 50 steps,
-6500 steps), and every pick-up, put-down and reward with its step, are compared exactly.
+6500 steps), and every pick-up, put-down and reward of the whole 15 001-step game with its step,
+are compared exactly. One full game is played (module fixture).
 """
 
 from __future__ import annotations
@@ -21,12 +22,11 @@ from tbsim.jrandom import JavaRandom
 from tbsim.kernel import Kernel
 
 DATA = Path(__file__).parent / "data"
-STEPS, EVERY = 6500, 50
+SNAPSHOT_STEPS, EVERY = 6500, 50
 
 
 def _java_trace():
     snaps: dict[int, list[tuple]] = {}
-    events: list[tuple[int, int, str]] = []
     cur: list[tuple] = []
     for line in (DATA / "basic_mathseed1.trace").read_text().splitlines():
         kind, _, rest = line.partition(" ")
@@ -38,11 +38,22 @@ def _java_trace():
         elif kind in ("M", "D"):
             ident, _, text = rest.partition(" ")
             cur.append((kind, int(ident), int(text) if kind == "M" else text))
-        elif kind == "G":
+    return snaps
+
+
+def _java_game():
+    """The whole game's printed lines (step index, t_ms, text; loading excluded) and its end."""
+    events: list[tuple[int, int, str]] = []
+    end = None
+    for line in (DATA / "basic_mathseed1_events.txt").read_text().splitlines():
+        kind, _, rest = line.partition(" ")
+        if kind == "G":
             step, t, text = rest.split(" ", 2)
             if int(step) > 0:
                 events.append((int(step), int(t), text))
-    return snaps, events
+        elif kind == "END":
+            end = tuple(map(int, rest.split()))
+    return events, end
 
 
 def _snapshot(world, moved: dict[int, tuple[float, float]]) -> list[tuple]:
@@ -83,37 +94,42 @@ def tbsim_run():
         kernel.start_trial()
         snaps: dict[int, list[tuple]] = {}
         moved: dict[int, tuple[float, float]] = {}
-        for step in range(1, STEPS + 1):
-            handler.step = step - 1
-            kernel.step()
-            if step % EVERY == 0:
+        step = 0
+        ended = False
+        while not ended:
+            handler.step = step
+            ended = kernel.step()
+            step += 1
+            if step % EVERY == 0 and step <= SNAPSHOT_STEPS:
                 snaps[step] = _snapshot(kernel.world, moved)
     finally:
         for lg, level in zip(loggers, levels):
             lg.removeHandler(handler)
             lg.setLevel(level)
+    end = (kernel.steps, kernel.sim_time)
     result = kernel.end_trial()
-    return snaps, [e for e in handler.seen if e[0] > 0], result.report
+    return snaps, [e for e in handler.seen if e[0] > 0], result.report, end
 
 
 def test_every_snapshot_matches_java(tbsim_run):
-    java, _ = _java_trace()
-    snaps, _, _ = tbsim_run
+    java = _java_trace()
+    snaps, _, _, _ = tbsim_run
     assert sorted(java) == sorted(snaps)
     for step in sorted(java):
         assert snaps[step] == java[step], f"first difference after step {step}"
 
 
-def test_every_pick_up_put_down_and_reward_matches_java(tbsim_run):
-    _, java = _java_trace()
-    _, events, _ = tbsim_run
+def test_every_pick_up_put_down_and_reward_of_the_game_matches_java(tbsim_run):
+    java, end = _java_game()
+    _, events, _, tbsim_end = tbsim_run
     assert len(java) == 60
     assert events == [(step, text) for step, _, text in java]
+    assert tbsim_end == end == (15001, 3000000)
 
 
 def test_the_report_counts_java_s_rewards(tbsim_run):
-    _, java = _java_trace()
-    _, _, report = tbsim_run
+    java, _ = _java_game()
+    _, _, report, _ = tbsim_run
     ctf = report["ctf"]
     rewards = [(t, int(text.rsplit(" ", 1)[1])) for _, t, text in java if text.startswith("Reward")]
     assert [(r["t_ms"], r["player"]) for r in ctf["rewards"]] == rewards
