@@ -203,7 +203,11 @@ class _CaptureTeam(ControlSystemCapture):
         log.info("trialInit()")
 
     def trial_end(self) -> None:
+        log.info("trialEnd()")
         log.info("%d 0 0 0", getattr(self, "num_delivered", 0))
+
+    def quit(self) -> None:
+        log.info("quit()")
 
 
 _COMMON_EDGES = (

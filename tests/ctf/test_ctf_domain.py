@@ -119,3 +119,16 @@ def test_tbsim_run_with_a_5000_ms_timeout(capsys):
     assert [t["robots"] for t in ctf["teams"]] == [[2, 3, 4], [5, 6, 7]]
     assert ctf["flags_in_play"] == {"0": 10, "1": 10}
     assert main(["run", str(DATA / "basic.dsc"), "--timeout", "5000"]) == 0
+
+
+def test_the_seeded_math_random_makes_runs_reproducible():
+    """Without a given stream, the run's Math.random() stand-in comes from the run seed."""
+
+    def positions(seed: int) -> list[tuple[float, float, float]]:
+        k = Kernel(dsc.load(str(DATA / "basic.dsc")), math="exact", seed=seed, timeout=20000)
+        k.run()
+        return [(r.x, r.y, r.turret) for r in k.world.robots]
+
+    first = positions(-1)
+    assert positions(-1) == first
+    assert positions(7) != first
