@@ -8,8 +8,8 @@ ignores steering and speed commands. Its closest point is the centre-minus-0.5 m
 Messages go to teammates (robots of the same vision class) by slot, as TeamBots'
 ``TransceiverSim`` sends them: immediately, to every range. tbsim counts what each node sends and
 receives for the trial report (tbsim addition; TeamBots counted nothing). Drawn as a filled disc
-of radius 0.5 m (TeamBots' state view, the display string and a 10 m display vector straight up,
-is not drawn).
+of radius 0.5 m; the state view shows the display string, but not TeamBots' display vector (10 m
+straight up, reset every step).
 """
 
 from __future__ import annotations
