@@ -90,3 +90,8 @@ from tbsim.controllers.clay.forage import (  # noqa: E402
 from tbsim.controllers.clay.forage import __all__ as _forage_all  # noqa: E402
 
 __all__ += _forage_all
+
+# The capture-the-flag teams' nodes.
+from tbsim.controllers.clay.ctf import v_Avoid_v  # noqa: E402
+
+__all__ += ["v_Avoid_v"]
