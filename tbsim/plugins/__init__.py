@@ -34,12 +34,16 @@ AUTOLOAD_ENV = "TBSIM_DISABLE_PLUGIN_AUTOLOAD"
 BUILTIN_PLUGINS = (
     "tbsim.soccer.builtins",
     "tbsim.forage.builtins",
+    "tbsim.ctf.builtins",
+    "tbsim.network.builtins",
     "tbsim.controllers.soccer.stock",
     "tbsim.controllers.forage.stock",
     "tbsim.roads.builtins",
     "tbsim.controllers.roads.stock",
     "tbsim.controllers.book.stock",
     "tbsim.controllers.walls.stock",
+    "tbsim.controllers.ctf.stock",
+    "tbsim.controllers.network.stock",
     "tbsim.controllers.learning.plugin",
 )
 

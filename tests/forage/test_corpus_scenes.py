@@ -34,8 +34,8 @@ TEAMBOTS_DEFAULT_PACKAGE = frozenset({
     "DoogHeteroG", "DoogHomoG", "FemmeBotsHeteroG", "GoToBall", "JunTeamHeteroG", "Kechze",
     "LoneForwardTeamHomoG", "MattiHetero", "PermHomoG", "SchemaDemo", "SchemaNewHetero",
     "SibHeteroG",
-    "forage", "capturered", "captureblue", "harrassblue",
-    "ControlCye", "DumbNodeGen", "CyeBallNoiseSim",
+    "forage", "capturered", "captureblue", "harrassblue", "DumbNodeGen", "GainsDemo", "GainsDemo2",
+    "ControlCye", "goeast", "CyeBallNoiseSim",
 })
 
 
