@@ -1,1 +1,4 @@
-"""Shipped .dsc scenario files (package data)."""
+"""Shipped .dsc scenario files (package data), installed as ``tbsim.descriptions``."""
+
+if __name__ != "tbsim.descriptions":
+    raise ImportError(f"import this package as tbsim.descriptions, not {__name__}")

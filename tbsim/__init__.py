@@ -11,3 +11,7 @@ ACKNOWLEDGEMENT = (
     "tbsim reimplements TeamBots 2.0e. TeamBots is Copyright (c) 1999, 2000 "
     "Tucker Balch, GTRC and CMU. All rights reserved."
 )
+
+from tbsim import _checkout  # noqa: E402
+
+_checkout.map_top_level_folders(__path__[0])
