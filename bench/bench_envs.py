@@ -53,11 +53,9 @@ def cpu(fn, repeats: int) -> tuple[float, object]:
 def native_run(scene, registry, seed: int, episodes: int) -> tuple[int, list[float]]:
     """(decisions, returns) of the native learning run (scene and registry loaded beforehand,
     as the environments have them)."""
-    from tbsim.controllers.learning import store
     from tbsim.kernel import Kernel
     from tbsim.scenarios import find_referee
 
-    store.clear()
     kernel = Kernel(scene, registry=registry, seed=seed, timeout=0, trials=1,
                     options={"episodes": str(episodes), "first_episode": "0"})
     world = kernel.start_trial()

@@ -24,7 +24,6 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from tbsim import dsc  # noqa: E402
-from tbsim.controllers.learning import store  # noqa: E402
 from tbsim.controllers.learning.base import LearningControlSystem  # noqa: E402
 from tbsim.kernel import Kernel  # noqa: E402
 from tbsim.scenarios import find_referee  # noqa: E402
@@ -38,7 +37,6 @@ CASES = (
 
 
 def build(path: str, episodes: int, options: dict[str, str], math: str):  # type: ignore[no-untyped-def]
-    store.clear()
     k = Kernel(dsc.load(str(ROOT / path)), seed=1, timeout=0, trials=1, math=math,
                options={**options, "episodes": str(episodes)})
     world = k.start_trial()

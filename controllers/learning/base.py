@@ -7,8 +7,8 @@ turns the chosen action into steering, speed and kicks. When the referee ends an
 repositions anything, so the agent's last update sees the true terminal or truncation state.
 
 Decisions every ``decision_interval`` = k steps (an SMDP): the k per-step rewards are summed with
-discounting and the bootstrap uses γ^k. The agent lives in :mod:`.store` under its ``learner`` name,
-so it persists across episodes and across kernel trials of one process.
+discounting and the bootstrap uses γ^k. The agent lives in the run's context (:mod:`.store`) under
+its ``learner`` name, so it persists across episodes and across kernel trials of one run.
 """
 
 from __future__ import annotations
@@ -122,18 +122,18 @@ class LearningControlSystem(ControlSystem):
 
     def obtain_agent(self) -> Any:
         """The agent this controller acts with. Override to supply your own (the Gymnasium
-        environments do); the default reuses the process's learner store or builds a new one."""
+        environments do); the default reuses the run's learner (see :mod:`.store`) or builds one."""
         s = self.settings
         name = s.learner or f"{type(self).__name__}@{self.robot.id}"
         self.learner_name = name
         signature = {**s.signature(), "scenario": self.scenario,
                      "actions_deg": list(self.adapter.actions_deg)}
-        stored = store.get(name)
+        stored = store.get(self.context, name)
         if stored is not None and stored.signature == signature:
             agent = stored.agent
         else:
             agent = self._load_agent(s.load_weights) if s.load_weights else self.new_agent(s)
-            store.put(name, store.StoredLearner(agent, signature, type(self).__name__))
+            store.put(self.context, name, store.StoredLearner(agent, signature, type(self).__name__))
         agent.set_learning(s.learning)
         return agent
 

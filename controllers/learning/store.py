@@ -1,16 +1,17 @@
-"""The process's learners: weights persist across episodes *and* across kernel trials.
+"""A run's learners: weights persist across episodes *and* across kernel trials of that run.
 
 A kernel rebuilds its control systems for every trial, so a learner that lived in its control
-system would forget everything at each trial. Learning controllers keep their agent here, under
-their ``learner`` name, and find it again in the next trial. ``tbsim learn`` clears the store
-before each run (runs are independent) and reads the agents from it afterwards.
+system would forget everything at each trial. Learning controllers keep their agent in the run's
+:class:`~tbsim.kernel.context.RunContext` (``context.learners``), under their ``learner`` name,
+and find it again in the next trial. Each kernel has its own context, so two runs in one process
+(two kernels, or two games of a batch in one reused worker) never share a learner.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["get", "put", "clear", "items", "StoredLearner"]
+__all__ = ["StoredLearner", "get", "items", "put"]
 
 
 class StoredLearner:
@@ -24,21 +25,15 @@ class StoredLearner:
         self.owner = owner
 
 
-_LEARNERS: dict[str, StoredLearner] = {}
+def get(context: Any, name: str) -> StoredLearner | None:
+    """The learner ``name`` of the run owning ``context`` (None before its first trial)."""
+    return context.learners.get(name)
 
 
-def get(name: str) -> StoredLearner | None:
-    return _LEARNERS.get(name)
+def put(context: Any, name: str, learner: StoredLearner) -> None:
+    context.learners[name] = learner
 
 
-def put(name: str, learner: StoredLearner) -> None:
-    _LEARNERS[name] = learner
-
-
-def clear() -> None:
-    """Forget every learner (the start of an independent run)."""
-    _LEARNERS.clear()
-
-
-def items() -> list[tuple[str, StoredLearner]]:
-    return list(_LEARNERS.items())
+def items(context: Any) -> list[tuple[str, StoredLearner]]:
+    """Every learner of the run, in the order they were created."""
+    return list(context.learners.items())

@@ -88,7 +88,6 @@ def probe_scenario(path: str, options: dict[str, str], seed: int, math: str) -> 
     """Build the scene once (options are checked here, before any worker starts) and return the
     resolved configuration: learner settings, scenario settings, default episode count."""
     from tbsim import dsc
-    from tbsim.controllers.learning import store
     from tbsim.controllers.learning.base import LearningControlSystem
     from tbsim.kernel import Kernel
     from tbsim.kernel.loader import ControllerError
@@ -103,8 +102,6 @@ def probe_scenario(path: str, options: dict[str, str], seed: int, math: str) -> 
         if isinstance(exc.__cause__, TbsimError):
             raise exc.__cause__ from None
         raise
-    finally:
-        store.clear()
     referee = find_referee(world)
     if referee is None:
         raise TbsimError(f"{path}: not a learning scenario (it has no episode referee object, "

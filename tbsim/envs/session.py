@@ -14,7 +14,6 @@ import os
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from tbsim import jmath
 from tbsim.envs.external import (
     EXTERNAL_CONTROL_NAMES,
     ExternalControl,
@@ -147,9 +146,8 @@ class KernelSession:
 
     def step(self) -> bool:
         """One simulation step (every control system, then the physics); True if the trial ended
-        (the scene's timeout)."""
-        if jmath.mode() != self.math:  # another environment of this process uses the other mode
-            jmath.use(self.math)
+        (the scene's timeout). The kernel computes in its own run's math mode, whatever other
+        environments of this process use."""
         ended = self.kernel.step()
         self.ended = ended
         return ended

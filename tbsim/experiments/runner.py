@@ -2,7 +2,7 @@
 
 :func:`execute_run` is the unit of work that ``tbsim learn`` and ``tbsim experiment`` hand to the
 batch executor (:func:`tbsim.batch.executors.run_tasks`); it is module-level and takes a frozen,
-picklable :class:`RunSpec`. Runs are independent: each starts from an empty learner store, and its
+picklable :class:`RunSpec`. Runs are independent: each kernel has its own context (its own learners), and its
 kernel seed fixes everything (tile offsets, exploration, episode start states, kick noise).
 
 Resume. With ``checkpoint_every = N`` the learner is saved every N episodes (atomically, with the
@@ -93,12 +93,10 @@ def _learning_controller(world: Any) -> Any:
 def execute_run(spec: RunSpec) -> RunOutcome:
     """Run (or finish) one run; rows go to ``out_dir/runs/runNNN.csv`` or into the outcome."""
     from tbsim import dsc
-    from tbsim.controllers.learning import store
     from tbsim.kernel import Kernel
     from tbsim.scenarios import find_referee
 
     t0 = time.perf_counter()
-    store.clear()
     paths = run_paths(spec.out_dir, spec.run) if spec.out_dir else None
     header = spec.header
     start = 0

@@ -6,7 +6,6 @@ import os
 from pathlib import Path
 
 from tbsim import dsc
-from tbsim.controllers.learning import store
 from tbsim.kernel import Kernel
 from tbsim.scenarios import find_referee
 
@@ -17,7 +16,6 @@ INTERCEPTION = str(ROOT / "descriptions" / "interception.dsc")
 
 def start(path: str, seed: int = 1, **options: object):  # type: ignore[no-untyped-def]
     """(kernel, world, referee) with the first episode placed and every controller configured."""
-    store.clear()
     kernel = Kernel(dsc.load(path), seed=seed, timeout=0, trials=1,
                     options={k: str(v) for k, v in options.items()})
     world = kernel.start_trial()

@@ -97,6 +97,6 @@ def test_weights_persist_across_episodes_and_trials() -> None:
 
     k = Kernel(dsc.load(INTERCEPTION), seed=1, trials=2, options={"episodes": "3", "alpha": "0.1"})
     k.run()
-    (name, learner), = store.items()
+    (name, learner), = store.items(k.context)
     assert learner.agent.episodes == 6  # one agent through both trials
     assert np.count_nonzero(learner.agent.weights) > 0
