@@ -33,12 +33,11 @@ Minimal use::
 from tbsim.learning.agent_base import TRACE_KINDS, LinearAgent
 from tbsim.learning.episodes import EpisodeResult, run_episode
 from tbsim.learning.errors import LearningFileError
-from tbsim.learning.factory import AGENT_CLASSES, agent_class, make_agent
+from tbsim.learning.factory import AGENT_CLASSES, agent_class, load_agent, make_agent
 from tbsim.learning.grid import OFFSET_MODES, GridTileCoder
 from tbsim.learning.mountain_car import MountainCar, mountain_car_coder, sarsa_mountain_car_runs
 from tbsim.learning.persistence import (
     FORMAT_VERSION,
-    load_agent,
     load_into,
     read_agent_metadata,
     save_agent,

@@ -40,6 +40,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from tbsim.learning.persistence import load_into, save_agent
 from tbsim.learning.policy import epsilon_greedy
 from tbsim.learning.traces import SparseTraces
 
@@ -230,15 +231,11 @@ class LinearAgent:
 
     def save(self, path: str, *, metadata: dict[str, Any] | None = None) -> None:
         """Write weights, coder, RNG and episode state to one ``.npz`` (atomic)."""
-        from tbsim.learning.persistence import save_agent
-
         save_agent(self, path, metadata=metadata)
 
     def load(self, path: str) -> None:
         """Restore state saved by :meth:`save` into this agent, which must match the file's
         algorithm, shape, hyperparameters and coder (else :class:`LearningFileError`)."""
-        from tbsim.learning.persistence import load_into
-
         load_into(self, path)
 
     # -- the protocol (implemented by subclasses) --------------------------------------------

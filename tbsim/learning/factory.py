@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
+import os
 from typing import Any
 
 from tbsim.learning.agent_base import Features, LinearAgent
+from tbsim.learning.persistence import rebuild_agent
 from tbsim.learning.policy import alpha_per_weight
 from tbsim.learning.qlambda import NaiveQLambda, PengQLambda, WatkinsQLambda
 from tbsim.learning.sarsa import SarsaLambda
 from tbsim.learning.true_online import TrueOnlineSarsaLambda
 
-__all__ = ["AGENT_CLASSES", "agent_class", "make_agent"]
+__all__ = ["AGENT_CLASSES", "agent_class", "load_agent", "make_agent"]
 
 #: canonical algorithm name -> class
 AGENT_CLASSES: dict[str, type[LinearAgent]] = {
@@ -76,3 +78,15 @@ def make_agent(
             raise ValueError("alpha_total needs num_active (features has no num_tilings)")
         alpha = alpha_per_weight(alpha_total, n)
     return cls(n_actions, n_weights, features, alpha=alpha, **kwargs)
+
+
+def load_agent(path: str | os.PathLike[str], features: Features | None = None, *,
+               require: dict[str, Any] | None = None) -> LinearAgent:
+    """Rebuild a saved agent (see :mod:`tbsim.learning.persistence` for the file).
+
+    ``features=None`` rebuilds the coder from the file (grid or tiles3). A given coder of a known
+    kind must match the file's parameters (its IHT contents are replaced by the file's); custom
+    features are taken on trust. ``require`` maps metadata keys to the values the running config
+    has (for example the action set); any difference raises :class:`LearningFileError`.
+    """
+    return rebuild_agent(path, features, require, agent_class)

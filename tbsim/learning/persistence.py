@@ -24,16 +24,18 @@ import json
 import os
 import tempfile
 import zipfile
-from typing import Any
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from tbsim.learning.agent_base import Features, LinearAgent
 from tbsim.learning.errors import LearningFileError
-from tbsim.learning.factory import agent_class
 from tbsim.learning.grid import GridTileCoder
 from tbsim.learning.tiles3 import Tiles3Coder
 from tbsim.learning.traces import SparseTraces
+
+if TYPE_CHECKING:  # the agents call this module to save themselves: no runtime import back
+    from tbsim.learning.agent_base import Features, LinearAgent
 
 __all__ = [
     "FORMAT_NAME",
@@ -263,15 +265,11 @@ def _check_coder(p: str, features: Features, coder_meta: dict[str, Any],
     return True
 
 
-def load_agent(path: str | os.PathLike[str], features: Features | None = None, *,
-               require: dict[str, Any] | None = None) -> LinearAgent:
-    """Rebuild a saved agent.
-
-    ``features=None`` rebuilds the coder from the file (grid or tiles3). A given coder of a known
-    kind must match the file's parameters (its IHT contents are replaced by the file's); custom
-    features are taken on trust. ``require`` maps metadata keys to the values the running config
-    has (for example the action set); any difference raises :class:`LearningFileError`.
-    """
+def rebuild_agent(path: str | os.PathLike[str], features: "Features | None",
+                  require: dict[str, Any] | None,
+                  agent_class: Callable[[str], type["LinearAgent"]]) -> "LinearAgent":
+    """Rebuild a saved agent of the class ``agent_class(algorithm)`` gives (see
+    :func:`tbsim.learning.factory.load_agent`, which passes the factory's classes)."""
     p = os.fspath(path)
     meta, arrays = _read(p)
     _check_required(p, meta, require)
