@@ -13,9 +13,9 @@ its display string to the upper right, both in the robot's second colour; trails
 from __future__ import annotations
 
 from dataclasses import dataclass
-from math import cos, sin
 from typing import Any
 
+from tbsim.geometry.shapes import wedge_points  # noqa: F401 - re-exported for drawing code
 from tbsim.render.canvas import Canvas
 
 #: Positions kept per robot trail (TeamBots' ``CircularBuffer(100)``).
@@ -124,17 +124,6 @@ def contrasting(colour: int) -> int:
     """Black or white, whichever reads better on ``colour``."""
     r, g, b = (colour >> 16) & 0xFF, (colour >> 8) & 0xFF, colour & 0xFF
     return 0x000000 if 0.299 * r + 0.587 * g + 0.114 * b > 140 else 0xFFFFFF
-
-
-def wedge_points(x: float, y: float, r: float, a0: float, a1: float, segments: int = 8
-                 ) -> list[tuple[float, float]]:
-    """A pie slice from angle ``a0`` to ``a1`` (radians, counter-clockwise) as polygon points."""
-    pts = [(x, y)]
-    step = (a1 - a0) / segments
-    for i in range(segments + 1):
-        a = a0 + i * step
-        pts.append((x + r * cos(a), y + r * sin(a)))
-    return pts
 
 
 def record_trails(world: Any, length: int = TRAIL_LENGTH) -> None:

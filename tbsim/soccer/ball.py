@@ -22,18 +22,18 @@ from tbsim.geometry.units import PI, PI2, best_turn_rad
 from tbsim.geometry.vec2 import Vec2
 from tbsim.jrandom import JavaRandom
 from tbsim.objects.base import CentreBody, SimulatedObject
+from tbsim.soccer.field import FIELD_X, FIELD_Y, GOAL_HALF_WIDTH
 
 if TYPE_CHECKING:
     from tbsim.kernel.world import World
 
 BEGIN, PLAY, WEST_SCORE, EAST_SCORE = 0, 1, 2, 3
+#: SocSmallSim's ball is the first object of this vision class
+BALL_VISION_CLASS = 3
 
 DECELERATION = 0.10  # m/s²
 SHOT_CLOCK = 60.0  # s
 STUCK_THRESHOLD = 0.01  # m
-FIELD_X = 1.37
-FIELD_Y = 0.7625
-GOAL_HALF_WIDTH = 0.25
 MAX_TRANSLATION = 0.50  # declared and unused by the original
 
 

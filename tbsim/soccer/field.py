@@ -1,7 +1,7 @@
 """``SocFieldSmallSim``: the RoboCup small-size field drawing (spec §5.10). It has no physics.
 
-The walls themselves are hard-coded in the robot and the ball (x = ±1.37, y = ±0.7625); this object
-only draws the markings: the outer rectangle ±1.39 × ±0.7825, centre line, centre circle of radius
+The walls are where the robot and the ball bounce (x = ±1.37, y = ±0.7625, the constants below, the
+one definition both use); this object only draws the markings: the outer rectangle ±1.39 × ±0.7825, centre line, centre circle of radius
 0.15, defence zones 0.225 deep and 1.0 wide, corner marks, goals 0.1 deep and 0.5 wide. Like
 TeamBots it does not fill the field: the scene's background shows through.
 """
@@ -10,6 +10,12 @@ from __future__ import annotations
 
 from tbsim.geometry.vec2 import Vec2
 from tbsim.objects.base import FAR, SimulatedObject
+
+#: the walls robots and the ball bounce off (m), and the goal mouth's half width
+FIELD_X = 1.37
+FIELD_Y = 0.7625
+GOAL_X = FIELD_X
+GOAL_HALF_WIDTH = 0.25
 
 WHITE = 0xFFFFFF
 GOAL_BLUE = 0x0000FF

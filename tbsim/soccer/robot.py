@@ -24,19 +24,15 @@ from tbsim.geometry.vec2 import Vec2
 from tbsim.objects.base import CircularBody, SimulatedObject
 from tbsim.objects.robot import RobotCommon
 from tbsim.soccer.ball import PLAY
-from tbsim.soccer.sensors import SocSmallSensors
+from tbsim.soccer.field import FIELD_X, FIELD_Y, GOAL_X
+from tbsim.soccer.sensors import KICKER_SPOT_RADIUS, RADIUS, SocSmallSensors
 
 if TYPE_CHECKING:
     from tbsim.kernel.world import World
 
-RADIUS = 0.06
 MAX_TRANSLATION = 0.30
 MAX_STEER = PI2
 KICKER_SPEED = 0.50
-KICKER_SPOT_RADIUS = 0.02
-FIELD_X = 1.37
-FIELD_Y = 0.7625
-GOAL_X = 1.37
 
 #: East coordinates of the spots by ``id % 5``; West robots use them with x negated (§5.3).
 KICKOFF_SPOTS = ((1.2, 0.0), (0.5, 0.0), (0.15, 0.5), (0.15, 0.0), (0.15, -0.5))
@@ -288,7 +284,7 @@ class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
         in the first colour, the other two in the second, and a black line along the heading."""
         from math import cos, sin, pi
 
-        from tbsim.render.scene import wedge_points
+        from tbsim.geometry.shapes import wedge_points
 
         x, y, st = self.x, self.y, self.st
         half_pi = 0.5 * pi

@@ -23,6 +23,7 @@ from tbsim.geometry.vec2 import Vec2
 if TYPE_CHECKING:
     from tbsim.kernel.world import World
 
+#: the robot body and kicker geometry (m); tbsim.soccer.robot uses these same constants
 RADIUS = 0.06
 KICKER_SPOT_RADIUS = 0.02
 
