@@ -16,7 +16,18 @@ import shutil
 import sys
 from typing import Any
 
-from tbsim.commands._common import parse_sets
+from tbsim.commands._common import (
+    add_file,
+    add_jobs,
+    add_math,
+    add_out,
+    add_quiet,
+    add_seed,
+    add_set,
+    check_jobs,
+    math_of,
+    parse_sets,
+)
 from tbsim.errors import TbsimError
 
 #: flag -> option key read by the learning controllers
@@ -37,7 +48,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "learn", help="train a learning controller (R independent runs, one CSV row per episode)",
         description="Train the learning controller of a learning scenario (e.g. "
                     "descriptions/shooting.dsc) for R independent runs; resumable.")
-    p.add_argument("file", metavar="SCENARIO.dsc", help="a learning scenario description")
+    add_file(p, "SCENARIO.dsc", "a learning scenario description")
     p.add_argument("--algorithm", choices=("sarsa", "watkins", "naive", "peng", "true-online"),
                    help="TD(λ) control algorithm (default: the scenario's, else sarsa)")
     p.add_argument("--traces", choices=("accumulating", "replacing", "replacing-clear", "none"),
@@ -51,22 +62,16 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="simulation steps per decision (default 1)")
     p.add_argument("--episodes", type=int, help="episodes per run (default: the scenario's)")
     p.add_argument("--runs", type=int, default=1, help="independent runs (default 1)")
-    p.add_argument("--seed", type=int, help="seed of run 0; run r uses seed+r "
-                                            "(default: the scenario's seed)")
-    p.add_argument("--out", required=True, metavar="DIR", help="output directory")
-    p.add_argument("--jobs", type=int, help="parallel worker processes (default: CPUs)")
-    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                   help="any other controller or scenario option (repeatable)")
+    add_seed(p, "seed of run 0; run r uses seed+r (default: the scenario's seed)")
+    add_out(p, "DIR", "output directory")
+    add_jobs(p, "parallel worker processes (default: all cores)")
+    add_set(p, "any other controller or scenario option (repeatable)")
     p.add_argument("--checkpoint-every", type=int, default=100, metavar="N",
                    help="save each run's learner every N episodes, for resuming (0: at the end)")
     p.add_argument("--overwrite", action="store_true",
                    help="discard results of a different configuration found in DIR")
-    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
-    mode = p.add_mutually_exclusive_group()
-    mode.add_argument("--exact", dest="math", action="store_const", const="exact",
-                      help="fdlibm math, reproducible across platforms (the default)")
-    mode.add_argument("--fast", dest="math", action="store_const", const="fast",
-                      help="the platform's math library")
+    add_quiet(p)
+    add_math(p)
     p.set_defaults(func=learn)
 
 
@@ -148,7 +153,7 @@ def learn(args: argparse.Namespace) -> int:
     from tbsim import __version__
     from tbsim.experiments.parallel import run_specs
     from tbsim.experiments.results import merge_runs, read_json, run_paths, write_json
-    from tbsim.experiments.runner import RunSpec
+    from tbsim.experiments.runner import LearningRunSpec
 
     if not os.path.isfile(args.file):
         raise TbsimError(f"{args.file}: no such scenario file")
@@ -156,11 +161,10 @@ def learn(args: argparse.Namespace) -> int:
         raise TbsimError(f"--runs must be at least 1 (got {args.runs})")
     if args.episodes is not None and args.episodes < 1:
         raise TbsimError(f"--episodes must be at least 1 (got {args.episodes})")
-    if args.jobs is not None and args.jobs < 1:
-        raise TbsimError(f"--jobs must be at least 1 (got {args.jobs})")
+    check_jobs(args)
     if args.checkpoint_every < 0:
         raise TbsimError("--checkpoint-every must be 0 or more")
-    math = args.math or "exact"
+    math = math_of(args)
     options = build_options(args)
     probe_seed = args.seed if args.seed is not None else 0
     info = probe_scenario(args.file, options, probe_seed, math)
@@ -195,7 +199,7 @@ def learn(args: argparse.Namespace) -> int:
                                "command": ["tbsim", "learn", *sys.argv[2:]]})
     columns = config_columns(info["learner"], info["scenario"]["scenario"])
     specs = [
-        RunSpec(args.file, r, seed0 + r, episodes, tuple(sorted(options.items())), math, out,
+        LearningRunSpec(args.file, r, seed0 + r, episodes, tuple(sorted(options.items())), math, out,
                 args.checkpoint_every, True, columns)
         for r in range(args.runs)
     ]

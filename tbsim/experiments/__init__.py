@@ -1,6 +1,6 @@
 """Learning experiments: resumable parallel runs, the paper's profiles, statistics and reports.
 
-* :mod:`.runner` — :class:`RunSpec` / :func:`execute_run`: one learning run (a kernel trial of a
+* :mod:`.runner` — :class:`LearningRunSpec` / :func:`execute_run`: one learning run (a kernel trial of a
   learning scenario), CSV rows as episodes finish, checkpoints for resuming;
 * :mod:`.parallel` — :func:`run_specs`: many runs through :mod:`tbsim.batch.executors`, with a
   progress bar on a terminal;
@@ -11,6 +11,6 @@
 * :mod:`.suite` — ``tbsim experiment paper``.
 """
 
-from tbsim.experiments.runner import RunOutcome, RunSpec, execute_run
+from tbsim.experiments.runner import RunOutcome, LearningRunSpec, execute_run
 
-__all__ = ["RunOutcome", "RunSpec", "execute_run"]
+__all__ = ["RunOutcome", "LearningRunSpec", "execute_run"]

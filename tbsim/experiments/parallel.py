@@ -11,7 +11,7 @@ from collections.abc import Sequence
 
 from tbsim.experiments.progress import CsvRowCounter, ProgressBar, watch_rows
 from tbsim.experiments.results import run_paths
-from tbsim.experiments.runner import RunOutcome, RunSpec, execute_run
+from tbsim.experiments.runner import RunOutcome, LearningRunSpec, execute_run
 
 __all__ = ["RunFailure", "run_specs"]
 
@@ -19,13 +19,13 @@ __all__ = ["RunFailure", "run_specs"]
 class RunFailure:
     """A run that raised: its spec and the error text."""
 
-    def __init__(self, spec: RunSpec, error: str, traceback: str) -> None:
+    def __init__(self, spec: LearningRunSpec, error: str, traceback: str) -> None:
         self.spec = spec
         self.error = error
         self.traceback = traceback
 
 
-def run_specs(specs: Sequence[RunSpec], *, jobs: int | None = None,
+def run_specs(specs: Sequence[LearningRunSpec], *, jobs: int | None = None,
               progress: bool | None = None) -> tuple[list[RunOutcome], list[RunFailure]]:
     """Execute every run (in worker processes when there are several and ``jobs`` > 1);
     returns the outcomes in spec order and the failures. ``progress``: None = on a terminal."""

@@ -2,7 +2,7 @@
 
 :func:`execute_run` is the unit of work that ``tbsim learn`` and ``tbsim experiment`` hand to the
 batch executor (:func:`tbsim.batch.executors.run_tasks`); it is module-level and takes a frozen,
-picklable :class:`RunSpec`. Runs are independent: each kernel has its own context (its own learners), and its
+picklable :class:`LearningRunSpec`. Runs are independent: each kernel has its own context (its own learners), and its
 kernel seed fixes everything (tile offsets, exploration, episode start states, kick noise).
 
 Resume. With ``checkpoint_every = N`` the learner is saved every N episodes (atomically, with the
@@ -23,14 +23,14 @@ from tbsim.errors import TbsimError
 from tbsim.experiments.results import EPISODE_COLUMNS, csv_line, format_number, read_json, \
     run_paths, truncate_rows, write_json
 
-__all__ = ["RunSpec", "RunOutcome", "execute_run", "CHUNK_STEPS"]
+__all__ = ["LearningRunSpec", "RunOutcome", "execute_run", "CHUNK_STEPS"]
 
 #: kernel steps per call of run_trial between checks of the referee
 CHUNK_STEPS = 2000
 
 
 @dataclass(frozen=True)
-class RunSpec:
+class LearningRunSpec:
     """Everything one run needs (picklable)."""
 
     scenario: str
@@ -90,7 +90,7 @@ def _learning_controller(world: Any) -> Any:
     return learners[0] if learners else None
 
 
-def execute_run(spec: RunSpec) -> RunOutcome:
+def execute_run(spec: LearningRunSpec) -> RunOutcome:
     """Run (or finish) one run; rows go to ``out_dir/runs/runNNN.csv`` or into the outcome."""
     from tbsim import dsc
     from tbsim.kernel import Kernel

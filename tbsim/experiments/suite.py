@@ -29,7 +29,7 @@ from tbsim.experiments.claims import curve_claims, table_claims
 from tbsim.experiments.paper import PROFILES, SCENARIO_FILES, experiments, required_runs
 from tbsim.experiments.parallel import run_specs
 from tbsim.experiments.results import write_json
-from tbsim.experiments.runner import RunSpec
+from tbsim.experiments.runner import LearningRunSpec
 
 __all__ = ["run_paper", "scenario_path"]
 
@@ -41,7 +41,7 @@ def scenario_path(scenario: str) -> str:
 
 
 def build_specs(out: str, profile_name: str, only: list[str] | None, seed: int, math: str
-                ) -> tuple[list[Any], list[RunSpec]]:
+                ) -> tuple[list[Any], list[LearningRunSpec]]:
     profile = PROFILES[profile_name]
     exps = experiments(profile)
     if only:
@@ -56,7 +56,7 @@ def build_specs(out: str, profile_name: str, only: list[str] | None, seed: int, 
         os.makedirs(d, exist_ok=True)
         write_json(os.path.join(d, "config.json"), cfg.describe())
         for r in range(runs):
-            specs.append(RunSpec(scenario_path(cfg.scenario), r, seed + r,
+            specs.append(LearningRunSpec(scenario_path(cfg.scenario), r, seed + r,
                                  profile.episodes(cfg.scenario), tuple(sorted(cfg.options().items())),
                                  math, d, 0, False, ()))
     # longest runs first, so the last worker is not left with a long one
@@ -133,7 +133,7 @@ def run_paper(out: str, *, profile_name: str = "quick", jobs: int | None = None,
             "steps": n_steps, "claims": claims, "plots": can_plot, "failures": len(failures)}
 
 
-def _full_estimate(specs: list[RunSpec], outcomes: list[Any], elapsed: float,
+def _full_estimate(specs: list[LearningRunSpec], outcomes: list[Any], elapsed: float,
                    only: list[str] | None) -> float | None:
     """Wall time of the full profile, scaled from this run's throughput (steps per wall second)
     and its mean episode length per scenario (early-learning lengths dominate, so this is rough)."""

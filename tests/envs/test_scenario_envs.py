@@ -23,9 +23,9 @@ SCENARIO_IDS = ["tbsim/Shooting-v0", "tbsim/ShootingContinuous-v0", "tbsim/Inter
 
 def native_returns(scenario: str, seed: int, episodes: int, **options: str) -> list[float]:
     from tbsim.envs.session import scene_path
-    from tbsim.experiments.runner import RunSpec, execute_run
+    from tbsim.experiments.runner import LearningRunSpec, execute_run
 
-    spec = RunSpec(scenario=scene_path(scenario), run=0, seed=seed, episodes=episodes,
+    spec = LearningRunSpec(scenario=scene_path(scenario), run=0, seed=seed, episodes=episodes,
                    save_weights=False, options=tuple(options.items()))
     return list(execute_run(spec).returns)
 

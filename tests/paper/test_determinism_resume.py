@@ -7,7 +7,7 @@ import pytest
 
 from tbsim.cli import main
 from tbsim.errors import TbsimError
-from tbsim.experiments.runner import RunSpec, execute_run
+from tbsim.experiments.runner import LearningRunSpec, execute_run
 from tbsim.scenarios.referee import EpisodeReferee
 
 from paperkit import INTERCEPTION, SHOOTING, run_episodes
@@ -31,9 +31,9 @@ def test_same_seed_same_csv_whatever_the_number_of_workers(tmp_path) -> None:  #
 
 
 def test_runs_are_independent_of_their_order() -> None:
-    first = execute_run(RunSpec(SHOOTING, 1, 7, 5, (("alpha", "0.1"),)))
-    execute_run(RunSpec(SHOOTING, 0, 3, 5, (("alpha", "0.1"),)))
-    again = execute_run(RunSpec(SHOOTING, 1, 7, 5, (("alpha", "0.1"),)))
+    first = execute_run(LearningRunSpec(SHOOTING, 1, 7, 5, (("alpha", "0.1"),)))
+    execute_run(LearningRunSpec(SHOOTING, 0, 3, 5, (("alpha", "0.1"),)))
+    again = execute_run(LearningRunSpec(SHOOTING, 1, 7, 5, (("alpha", "0.1"),)))
     assert first.rows == again.rows
 
 
@@ -43,8 +43,8 @@ class _Interrupted(Exception):
 
 def test_resume_is_identical_to_an_uninterrupted_run(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     opts = (("alpha_per_weight", "0.02"),)
-    whole = execute_run(RunSpec(INTERCEPTION, 0, 5, 9, opts, out_dir=str(tmp_path / "whole")))
-    spec = RunSpec(INTERCEPTION, 0, 5, 9, opts, out_dir=str(tmp_path / "cut"), checkpoint_every=3)
+    whole = execute_run(LearningRunSpec(INTERCEPTION, 0, 5, 9, opts, out_dir=str(tmp_path / "whole")))
+    spec = LearningRunSpec(INTERCEPTION, 0, 5, 9, opts, out_dir=str(tmp_path / "cut"), checkpoint_every=3)
     real = EpisodeReferee._finish
 
     def crash_after_7(self, outcome, reward, truncated):  # type: ignore[no-untyped-def]
