@@ -17,13 +17,11 @@ from tbsim.errors import SourcePos, TbsimError, TbsimWarning
 
 from .directives import SINGLE_NUMBER, argument, describe_argument
 from .javanum import NumberReading, java_int, java_long, read_number
-from .model import LinearObjectEntity, ObjectEntity, RobotEntity, Scene, Settings
+from .model import MAX_ENTITIES, LinearObjectEntity, ObjectEntity, RobotEntity, Scene, Settings
 from .preprocessor import Preprocessed, string_value
 from .source import SourceText
 from .values import decimal_colour, flag_is, hex_colour
 
-#: TeamBots' object array (and control-system array) holds 1000 entries (spec §2.8).
-MAX_ENTITIES = 1000
 
 
 def describe_token(token: Token) -> str:
@@ -198,7 +196,7 @@ class SceneBuilder:
         if len(self.entities) > MAX_ENTITIES:
             self.warn(
                 f"{len(self.entities)} entities: TeamBots 2.0e loads at most {MAX_ENTITIES}"
-                f" objects and crashes at entity {MAX_ENTITIES + 1} (here); tbsim loads them all",
+                f" objects and crashes at entity {MAX_ENTITIES + 1} (here); tbsim refuses to run it",
                 pos=self.entities[MAX_ENTITIES].pos,
             )
         settings = Settings(**self.settings)
@@ -217,6 +215,7 @@ class SceneBuilder:
             warnings=tuple(warnings),
             seed_statements=tuple(self.seed_statements),
             setting_positions=tuple(self.setting_positions.items()),
+            source_lines=tuple(self.source.text.split("\n")),
         )
 
     def _flush_unknown(self) -> None:

@@ -8,10 +8,15 @@ Every value converts to plain JSON with ``to_json_dict()`` for ``tbsim check --j
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Union
 
 from tbsim.errors import SourcePos, TbsimWarning
+
+#: TeamBots' object array (and control-system array) holds 1000 entries (spec §2.8): it crashes on
+#: entity 1001. ``tbsim check`` warns at the entity, and the loader refuses such a scene.
+MAX_ENTITIES = 1000
 
 
 def rgb(colour: int) -> tuple[int, int, int]:
@@ -191,6 +196,30 @@ class RobotEntity:
 Entity = Union[ObjectEntity, LinearObjectEntity, RobotEntity]
 
 
+def entity_seeds(
+    entities: Sequence[Entity], first: int, resets: Mapping[int, int] | None = None
+) -> tuple[list[tuple[int, int | None]], int]:
+    """TeamBots' seed counter, the one rule both ``tbsim check`` and the loader follow (spec §2.8).
+
+    Counting from ``first``, each object takes one seed and each robot two (body, then control
+    system); ``resets`` maps an entity index to the value a ``seed`` statement just before it sets
+    (a later one before the same entity wins). Returns per entity (seed, control seed or None),
+    and the counter after the last entity (where the next trial's load continues).
+    """
+    resets = resets or {}
+    counter = first
+    seeds: list[tuple[int, int | None]] = []
+    for index, entity in enumerate(entities):
+        counter = resets.get(index, counter)
+        if isinstance(entity, RobotEntity):
+            seeds.append((counter, counter + 1))
+            counter += 2
+        else:
+            seeds.append((counter, None))
+            counter += 1
+    return seeds, counter
+
+
 @dataclass(frozen=True, slots=True)
 class Scene:
     """A parsed .dsc file: its settings, its entities in file order, and what was odd about it."""
@@ -204,6 +233,14 @@ class Scene:
     seed_statements: tuple[tuple[int, int], ...] = field(default=())
     #: For each setting a statement set: (Settings field name, where that statement's keyword is).
     setting_positions: tuple[tuple[str, SourcePos], ...] = field(default=())
+    #: The file's text as parsed (line ends normalised), one string per line, for error excerpts.
+    source_lines: tuple[str, ...] = field(default=(), repr=False, compare=False)
+
+    def source_line(self, pos: SourcePos | None) -> str | None:
+        """The text of the line ``pos`` points at (in this scene's file), for error excerpts."""
+        if pos is None or pos.file != self.path or not 1 <= pos.line <= len(self.source_lines):
+            return None
+        return self.source_lines[pos.line - 1]
 
     def settings_pos(self, name: str) -> SourcePos | None:
         """Where the statement that set ``Settings.<name>`` stands (the last one), or None."""
@@ -224,17 +261,7 @@ class Scene:
         The counter starts at -1 (or at a `seed` value where that statement stands) and each
         object takes one seed, each robot two: body, then control system (spec §2.8).
         """
-        resets = dict(self.seed_statements)  # a later seed before the same entity wins
-        counter = -1
-        seeds: list[tuple[int, int | None]] = []
-        for index, entity in enumerate(self.entities):
-            counter = resets.get(index, counter)
-            if isinstance(entity, RobotEntity):
-                seeds.append((counter, counter + 1))
-                counter += 2
-            else:
-                seeds.append((counter, None))
-                counter += 1
+        seeds, _ = entity_seeds(self.entities, -1, dict(self.seed_statements))
         return tuple(seeds)
 
     def to_json_dict(self) -> dict[str, Any]:

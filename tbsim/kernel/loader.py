@@ -3,7 +3,9 @@
 Statements are executed in file order. Each ``object`` / ``linearobject`` takes the next id and
 one seed; a ``robot`` line takes one id and two seeds (body, then control system). After the last
 statement every object takes a zero-length step, then every control system is configured.
-Class names resolve only through the plugin registry (and ``--path`` directories).
+Class names resolve only through the plugin registry (and ``--path`` directories). The loader knows
+no domain: once every entity exists, the ``tbsim_world_built`` hook lets each domain complete and
+check the world (soccer finds its ball there) before objects bind and take their zero step.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from tbsim.dsc.model import MAX_ENTITIES, entity_seeds
 from tbsim.errors import SourcePos, TbsimError
 from tbsim.kernel.context import RunContext
 from tbsim.kernel.control import ControlSystem
@@ -21,8 +24,6 @@ from tbsim.plugins.registry import Registry
 
 if TYPE_CHECKING:
     from tbsim.dsc.model import RobotEntity, Scene
-
-MAX_OBJECTS = 1000
 
 
 class ControllerError(TbsimError):
@@ -49,17 +50,21 @@ def team_traceback(exc: BaseException) -> str:
     return "".join(traceback.format_exception(type(exc), exc, tb))
 
 
+def controller_error(
+    e: "RobotEntity", robot_id: int, exc: BaseException, where: str, at: str = ""
+) -> ControllerError:
+    """The error for a control system that raised in ``where()`` (``at``: when, if stepping)."""
+    return ControllerError(
+        f"control system {e.control_class} of robot {robot_id} raised "
+        f"{type(exc).__name__} in {where}(){at}: {exc}",
+        e.control_pos,
+        team_traceback(exc),
+    )
+
+
 def _source_line(scene: "Scene", pos: SourcePos | None) -> str | None:
-    if pos is None:
-        return None
-    try:
-        with open(pos.file, encoding="latin-1") as f:
-            for i, line in enumerate(f, 1):
-                if i == pos.line:
-                    return line
-    except OSError:
-        return None
-    return None
+    """The line ``pos`` points at, from the text the scene was parsed from (no file is read)."""
+    return scene.source_line(pos)
 
 
 def build_world(
@@ -69,13 +74,15 @@ def build_world(
     options: Mapping[str, str] | None = None,
     seed_resets: Mapping[int, int] | None = None,
     context: RunContext | None = None,
+    hooks: Any = None,
 ) -> tuple[World, int]:
     """Create every object and control system; returns the world and the next seed.
 
     The seed counter starts at ``first_seed``; ``seed_resets`` maps an entity index to the value
     a ``seed`` statement standing just before it sets (the first load of a run only, §2.8, §3.5).
     ``context`` is the run's :class:`RunContext` (a fresh one if not given), reachable as
-    ``world.context`` and every control system's ``context``.
+    ``world.context`` and every control system's ``context``. ``hooks`` is the plugin manager's
+    ``hook`` relay, whose ``tbsim_world_built`` runs before objects bind.
     """
     from tbsim.dsc.model import LinearObjectEntity, ObjectEntity, RobotEntity
 
@@ -87,38 +94,32 @@ def build_world(
     if options:
         ctl_options.update(options)
     world.options = dict(ctl_options)
-    seed = first_seed
     robot_lines: list[tuple[Any, Any]] = []
-    if len(scene.entities) > MAX_OBJECTS:
+    if len(scene.entities) > MAX_ENTITIES:
         raise TbsimError(
-            f"{len(scene.entities)} objects: TeamBots loads at most {MAX_OBJECTS}",
-            scene.entities[MAX_OBJECTS].pos,
+            f"{len(scene.entities)} objects: TeamBots loads at most {MAX_ENTITIES} "
+            f"(and crashes on object {MAX_ENTITIES + 1})",
+            scene.entities[MAX_ENTITIES].pos,
+            _source_line(scene, scene.entities[MAX_ENTITIES].pos),
         )
-    resets = seed_resets or {}
+    seeds, next_seed = entity_seeds(scene.entities, first_seed, seed_resets)
     for ident, e in enumerate(scene.entities):
-        seed = resets.get(ident, seed)
+        seed, control_seed = seeds[ident]
         if isinstance(e, RobotEntity):
             factory = registry.resolve("robot", e.robot_class, e.pos, _source_line(scene, e.pos))
             robot = factory()
             robot.init(e.x, e.y, e.theta, 0.0, e.fg, e.bg, e.vision_class, ident, seed)
-            seed += 1
             robot.dictionary = world.dictionary
             controller = _make_controller(registry, robot, e, scene)
             controller.robot = robot
             controller.abstract_robot = robot
-            controller.seed = seed
+            controller.seed = control_seed
             controller.context = world.context
             controller.options = dict(ctl_options)
-            seed += 1
             try:
                 controller.init()
             except Exception as exc:
-                raise ControllerError(
-                    f"control system {e.control_class} of robot {ident} raised "
-                    f"{type(exc).__name__} in init(): {exc}",
-                    e.control_pos,
-                    team_traceback(exc),
-                ) from exc
+                raise controller_error(e, ident, exc, "init") from exc
             world.objects.append(robot)
             world.robots.append(robot)
             world.controllers.append(controller)
@@ -134,18 +135,16 @@ def build_world(
                     _source_line(scene, e.pos),
                 )
             obj.init_linear(e.x1, e.y1, e.x2, e.y2, e.radius, e.fg, e.bg, e.vision_class, ident, seed)
-            seed += 1
             world.objects.append(obj)
         elif isinstance(e, ObjectEntity):
             factory = registry.resolve("object", e.class_name, e.pos, _source_line(scene, e.pos))
             obj = factory()
             obj.init(e.x, e.y, e.theta, e.radius, e.fg, e.bg, e.vision_class, ident, seed)
-            seed += 1
             world.objects.append(obj)
         else:  # pragma: no cover - the parser produces only these
             raise TypeError(f"unknown entity {e!r}")
-    world.ball = next((o for o in world.objects if o.vision_class == 3), None)
-    _check_ball(world, scene)
+    if hooks is not None:
+        hooks.tbsim_world_built(world=world, scene=scene)
     world.movers = [o for o in world.objects if o.has_dynamics]
     for obj in world.objects:
         bind = getattr(obj, "bind", None)
@@ -162,13 +161,8 @@ def build_world(
         try:
             controller.configure()
         except Exception as exc:
-            raise ControllerError(
-                f"control system {e.control_class} of robot {controller.robot.id} raised "
-                f"{type(exc).__name__} in configure(): {exc}",
-                e.control_pos,
-                team_traceback(exc),
-            ) from exc
-    return world, seed
+            raise controller_error(e, controller.robot.id, exc, "configure") from exc
+    return world, next_seed
 
 
 def _accepts(control: object, robot: object) -> bool:
@@ -231,26 +225,3 @@ def _check_controller(controller: object, robot: object, e: "RobotEntity", scene
             _source_line(scene, e.control_pos),
         )
 
-
-def _check_ball(world: World, scene: "Scene") -> None:
-    from tbsim.soccer.ball import GolfBallSim
-
-    needs_ball = [r for r in world.robots if getattr(r, "robot_kind", None) == "SocSmall"]
-    if not needs_ball:
-        return
-    entity = scene.entities[needs_ball[0].id]
-    if world.ball is None:
-        raise TbsimError(
-            "SocSmallSim robots need a ball: there is no object with vision class 3 "
-            "(a GolfBallSim) in the description",
-            entity.pos,
-            _source_line(scene, entity.pos),
-        )
-    if not isinstance(world.ball, GolfBallSim):
-        bad = scene.entities[world.ball.id]
-        raise TbsimError(
-            "the first object with vision class 3 must be the ball (a GolfBallSim), "
-            f"not {type(world.ball).__name__}",
-            bad.pos,
-            _source_line(scene, bad.pos),
-        )
