@@ -5,7 +5,8 @@ Control systems: ``LearningShooter``, ``LearningInterceptor``, ``ScriptedGoalie`
 ``tbsim.scenarios.InterceptionReferee`` (also bare).
 
 Registration is lazy (:class:`tbsim.plugins.lazy`): these classes need numpy, which a soccer game
-that does not use them should not pay for at start-up.
+that does not use them should not pay for at start-up. The referees' report (episodes, outcomes,
+mean return) is summarised for ``tbsim run`` here too.
 """
 
 from __future__ import annotations
@@ -30,3 +31,14 @@ def tbsim_register(register):  # type: ignore[no-untyped-def]
         register("control", name, lazy(target), aliases=(f"tbsim.controllers.learning.{name}",))
     for name, target in REFEREES.items():
         register("object", name, lazy(target), aliases=(name.rsplit(".", 1)[-1],))
+
+
+@hookimpl
+def tbsim_report_lines(report):  # type: ignore[no-untyped-def]
+    """The episodes a learning scenario played, by outcome, and their mean return."""
+    if "scenario" not in report:
+        return None
+    outcomes = ", ".join(f"{n} {o}" for o, n in sorted((report.get("outcomes") or {}).items()))
+    mean = report.get("mean_return")
+    return [f"{report['scenario']}: {report.get('episodes', 0)} episodes ({outcomes or 'none ended'})"
+            + (f", mean return {mean:.3f}" if mean is not None else "")]

@@ -70,7 +70,11 @@ def _one_line_error(exc: TbsimError) -> str:
 
 
 def play(spec: RunSpec) -> dict[str, Any]:
-    """Play one game to its end (worker side); a TbsimError becomes a one-line GameError."""
+    """Play one game to its end (worker side); a TbsimError becomes a one-line GameError.
+
+    The score and goals come from the domains' ``tbsim_game_result`` hooks (soccer sums its
+    trials' scores); a game of a domain with no score leaves them empty.
+    """
     from tbsim import dsc
     from tbsim.kernel import Kernel
     from tbsim.plugins import build_registry, make_plugin_manager
@@ -85,18 +89,14 @@ def play(spec: RunSpec) -> dict[str, Any]:
         result = kernel.run()
     except TbsimError as exc:
         raise GameError(_one_line_error(exc)) from None
-    west = east = None
-    goals: list[tuple[int, int, int]] = []
-    steps = sim_time = 0
-    for trial in result.trials:
-        rep = trial.report
-        if "west" in rep:
-            west = (west or 0) + int(rep["west"])
-            east = (east or 0) + int(rep["east"])
-        goals.extend((int(t), int(w), int(e)) for t, w, e in rep.get("goals", ()))
-        steps += trial.steps
-        sim_time += trial.sim_time_ms
-    return {"west": west, "east": east, "steps": steps, "sim_time_ms": sim_time, "goals": tuple(goals)}
+    fields: dict[str, Any] = {}
+    for part in reversed(pm.hook.tbsim_game_result(reports=[t.report for t in result.trials])):
+        for key, value in part.items():
+            fields.setdefault(key, value)
+    return {"west": fields.get("west_score"), "east": fields.get("east_score"),
+            "steps": sum(t.steps for t in result.trials),
+            "sim_time_ms": sum(t.sim_time_ms for t in result.trials),
+            "goals": tuple(tuple(int(v) for v in g) for g in fields.get("goals", ()))}
 
 
 # -- in the parent -----------------------------------------------------------------------------

@@ -1,5 +1,6 @@
 """Built-in plugin: the forage robots, the forage objects, walls, terrain, landmarks, and the bare N150
-control-system base classes (legal in a .dsc; they drive nothing).
+control-system base classes (legal in a .dsc; they drive nothing); the text summary of a forage
+trial for ``tbsim run``.
 
 Registered under their fully qualified Java names with the bare class names as aliases, exactly as
 a third-party plugin registers its classes.
@@ -75,3 +76,20 @@ def tbsim_register(register):  # type: ignore[no-untyped-def]
         ("EDU.gatech.cc.is.abstractrobot.ControlSystemSN150", IdleSN150),
     ):
         register("control", name, cls, aliases=(_short(name),))
+
+
+@hookimpl
+def tbsim_report_lines(report):  # type: ignore[no-untyped-def]
+    """What was picked up, delivered and left, per object class (the attractors' ledger)."""
+    forage = report.get("forage")
+    if not forage:
+        return None
+
+    def counts(kind: str) -> str:
+        items = forage.get(kind) or {}
+        total = sum(items.values())
+        detail = ", ".join(f"{n} {c}" for c, n in sorted(items.items()))
+        return f"{total}" + (f" ({detail})" if detail else "")
+
+    return [f"picked up {counts('picked_up')}; delivered {counts('delivered')}; "
+            f"remaining {counts('remaining')}"]

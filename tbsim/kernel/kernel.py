@@ -9,14 +9,15 @@ the seed counter continuing, and start at kernel time Δ, so they have one step 
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+import os
+from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 from tbsim import jmath
 from tbsim.errors import TbsimError
 from tbsim.kernel.context import RunContext
 from tbsim.kernel.control import DONE
-from tbsim.kernel.loader import ControllerError, build_world, team_traceback
+from tbsim.kernel.loader import build_world, controller_error
 from tbsim.kernel.results import RunResult, TrialResult
 from tbsim.kernel.world import World
 from tbsim.plugins.registry import Registry
@@ -29,15 +30,19 @@ DEFAULT_MATH = "exact"
 
 
 class Kernel:
-    """Runs a scene: ``Kernel(scene).run()`` plays every trial and returns a :class:`RunResult`.
+    """Runs a scene: ``Kernel(scene).run()`` plays every trial and returns a :class:`RunResult`;
+    ``kernel.step()`` runs one step (building the first trial's world if none is built yet).
 
-    ``seed``, ``timeout``, ``trials`` override the scene's settings; ``options`` are extra
-    string options every control system sees (after the scene's ``dictionary``).
+    ``scene`` is a parsed :class:`~tbsim.dsc.Scene` or a .dsc path. ``seed``, ``timeout``,
+    ``trials`` override the scene's settings; ``options`` are extra string options every control
+    system sees (after the scene's ``dictionary``); ``paths`` are directories whose modules may
+    provide control systems (``--path``), used when no ``registry`` is given. ``context`` is the
+    run's :class:`RunContext` (a fresh one by default: two kernels never share state).
     """
 
     def __init__(
         self,
-        scene: "Scene",
+        scene: "Scene | str | os.PathLike[str]",
         *,
         registry: Registry | None = None,
         math: str = DEFAULT_MATH,
@@ -47,16 +52,25 @@ class Kernel:
         options: Mapping[str, str] | None = None,
         plugin_manager: Any = None,
         context: RunContext | None = None,
+        paths: Sequence[str] = (),
     ) -> None:
         if math not in jmath.MODES:
             raise TbsimError(f"unknown math mode {math!r}; choose one of {', '.join(jmath.MODES)}")
+        if isinstance(scene, (str, os.PathLike)):
+            from tbsim import dsc
+
+            scene = dsc.load(scene)
         if registry is None:
             from tbsim.plugins import build_registry
 
-            registry = build_registry(plugin_manager)
+            registry = build_registry(plugin_manager, paths=paths)
         self.scene = scene
         self.registry = registry
         self.pm = plugin_manager or getattr(registry, "plugin_manager", None)
+        if self.pm is None:  # a registry filled by hand: the domains' hooks still apply
+            from tbsim.plugins import make_plugin_manager
+
+            self.pm = make_plugin_manager()
         self.math = math
         s = scene.settings
         self.seed = s.seed if seed is None else int(seed)
@@ -78,6 +92,9 @@ class Kernel:
             self._next_seed = self.seed
             self._seed_resets = {}
         self.world: World | None = None
+        #: whether a trial's world is built and its trial_end() not yet called
+        self.in_trial = False
+        self._trial_over = False
         self.trial = -1
         #: kernel time (ms) of the last step run (of the next one before the first)
         self.sim_time = 0
@@ -98,9 +115,12 @@ class Kernel:
         self.trial += 1
         resets = self._seed_resets if self.trial == 0 else None  # `seed` is read on the first load only
         world, self._next_seed = build_world(
-            self.scene, self.registry, self._next_seed, self.options, resets, context=self.context
+            self.scene, self.registry, self._next_seed, self.options, resets, context=self.context,
+            hooks=self.pm.hook,
         )
         self.world = world
+        self.in_trial = True
+        self._trial_over = False
         # kernel time of the next step: 0 in the first trial, Δ in later ones (spec §3.5)
         self._t_next = 0 if self.trial == 0 else self.timestep
         self.sim_time = self._t_next
@@ -126,6 +146,7 @@ class Kernel:
                     report.setdefault(k, v)
         result = TrialResult(self.trial, self.steps, self.sim_time, report)
         self.result.trials.append(result)
+        self.in_trial = False
         self._hook("tbsim_trial_end", kernel=self, trial=self.trial, result=result)
         return result
 
@@ -140,15 +161,10 @@ class Kernel:
         except Exception as exc:
             raise self._controller_error(c, exc, method) from exc
 
-    def _controller_error(self, c: Any, exc: BaseException, where: str) -> ControllerError:
+    def _controller_error(self, c: Any, exc: BaseException, where: str) -> TbsimError:
         robot = c.robot
-        e = self.scene.entities[robot.id]
-        return ControllerError(
-            f"control system {e.control_class} of robot {robot.id} raised "
-            f"{type(exc).__name__} in {where}() at step {self.steps} (t = {self.sim_time} ms): {exc}",
-            e.control_pos,
-            team_traceback(exc),
-        )
+        at = f" at step {self.steps} (t = {self.sim_time} ms)"
+        return controller_error(self.scene.entities[robot.id], robot.id, exc, where, at)
 
     # -- stepping --------------------------------------------------------------------------
     def run_trial(self, max_steps: int | None = None, on_step: Callable[["Kernel"], None] | None = None) -> bool:
@@ -205,10 +221,14 @@ class Kernel:
         else:
             self.sim_time = t - dt if steps else t
         self._t_next = t
+        self._trial_over = ended
         return ended
 
     def step(self) -> bool:
-        """Run one step of the current trial; True if that step ended the trial."""
+        """Run one step of the current trial (starting the next trial first if none is in
+        progress); True if that step ended the trial."""
+        if not self.in_trial:
+            self.start_trial()
         return self.run_trial(max_steps=1)
 
     def run(
@@ -217,7 +237,8 @@ class Kernel:
         on_trial_start: Callable[["Kernel"], None] | None = None,
         on_trial_done: Callable[["Kernel"], None] | None = None,
     ) -> RunResult:
-        """Play every trial to its end and return the results.
+        """Play every trial to its end (first the one in progress, if :meth:`step` began one)
+        and return the results.
 
         The callbacks are for front ends that follow a run (frame writers, recorders): after a
         trial's world is built, after every step, and after its last step (before trial_end()).
@@ -228,11 +249,13 @@ class Kernel:
                 "(TeamBots would run forever); pass --timeout MS"
             )
         try:
-            for _ in range(self.trials):
-                self.start_trial()
-                if on_trial_start is not None:
-                    on_trial_start(self)
-                self.run_trial(on_step=on_step)
+            while self.in_trial or self.trial + 1 < self.trials:
+                if not self.in_trial:
+                    self.start_trial()
+                    if on_trial_start is not None:
+                        on_trial_start(self)
+                if not self._trial_over:
+                    self.run_trial(on_step=on_step)
                 if on_trial_done is not None:
                     on_trial_done(self)
                 self.end_trial()

@@ -1,13 +1,19 @@
-"""What a run reports: one :class:`TrialResult` per trial, gathered in a :class:`RunResult`."""
+"""What a run reports: one :class:`TrialResult` per trial, gathered in a :class:`RunResult`.
+
+Both are plain dataclasses; ``to_json()`` gives the text ``tbsim run --json`` prints.
+"""
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
 from typing import Any
 
 
 @dataclass
 class TrialResult:
+    """One trial: its number (0-based), length, and what the world's objects reported."""
+
     trial: int
     steps: int
     #: kernel time of the trial's last step (ms)
@@ -17,18 +23,20 @@ class TrialResult:
     status: str = "ok"
 
     def to_json_dict(self) -> dict[str, Any]:
-        out: dict[str, Any] = {}
-        out.update({k: self.report[k] for k in ("west", "east") if k in self.report})
+        """The objects' report (in the order they reported), then the trial's length."""
+        out = {k: v for k, v in self.report.items() if k not in ("steps", "sim_time_ms")}
         out["steps"] = self.steps
         out["sim_time_ms"] = self.sim_time_ms
-        for k, v in self.report.items():
-            if k not in out:
-                out[k] = v
         return out
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_json_dict())
 
 
 @dataclass
 class RunResult:
+    """A run: the scene's file, the seed and math mode it ran with, and every trial."""
+
     file: str
     seed: int
     math: str
@@ -41,3 +49,7 @@ class RunResult:
             "math": self.math,
             "trials": [t.to_json_dict() for t in self.trials],
         }
+
+    def to_json(self) -> str:
+        """The run as one JSON object (what ``tbsim run --json`` prints)."""
+        return json.dumps(self.to_json_dict())

@@ -49,3 +49,26 @@ def tbsim_report_lines(report):  # type: ignore[no-untyped-def]
     returns a list of lines, or ``None`` when the report holds nothing of its own; the command
     line prints every domain's lines and knows no domain itself.
     """
+
+
+@hookspec
+def tbsim_world_built(world, scene):  # type: ignore[no-untyped-def]
+    """Every object, robot and control system of a trial's world exists (ids and seeds given,
+    ``init()`` done), before objects ``bind(world)`` and take their load-time zero step.
+
+    A domain completes what its objects share here (soccer sets ``world.ball``) and rejects a
+    world its objects cannot run in by raising :class:`tbsim.errors.TbsimError` with the
+    position of the offending line (``scene.source_line(pos)`` gives its text). The loader itself
+    knows no domain.
+    """
+
+
+@hookspec
+def tbsim_game_result(reports):  # type: ignore[no-untyped-def]
+    """A whole game's result for a batch row, from its trials' ``report`` dicts (in order).
+
+    A domain whose objects put their keys in the reports returns a dict with any of
+    ``west_score``, ``east_score`` (ints) and ``goals`` (``(sim_ms, west, east)`` tuples), or
+    ``None`` when the reports hold nothing of its own; ``tbsim batch`` and ``tbsim tournament``
+    write what the domains return and know no domain themselves.
+    """

@@ -1,4 +1,5 @@
-"""Built-in plugin: registers the SoccerBots classes and the static obstacles.
+"""Built-in plugin: registers the SoccerBots classes and the static obstacles, checks a soccer
+world's ball, and formats a game's score for ``tbsim run`` and ``tbsim batch``.
 
 Registered under their fully qualified Java names, with the bare class names as aliases, exactly
 the way a third-party plugin registers its classes.
@@ -6,10 +7,13 @@ the way a third-party plugin registers its classes.
 
 from __future__ import annotations
 
+from typing import Any
+
+from tbsim.errors import TbsimError
 from tbsim.kernel.control import ControlSystem
 from tbsim.objects.obstacle import ObstacleInvisibleSim, ObstacleSim
 from tbsim.plugins import hookimpl
-from tbsim.soccer.ball import GolfBallNoiseSim, GolfBallSim
+from tbsim.soccer.ball import BALL_VISION_CLASS, GolfBallNoiseSim, GolfBallSim
 from tbsim.soccer.field import SocFieldSmallSim
 from tbsim.soccer.robot import SocSmallSim
 
@@ -34,3 +38,56 @@ def tbsim_register(register):  # type: ignore[no-untyped-def]
 
 class IdleControlSystem(ControlSystem):
     """The bare ``ControlSystemSS``: every step returns OK and commands nothing."""
+
+
+@hookimpl
+def tbsim_world_built(world, scene):  # type: ignore[no-untyped-def]
+    """The ball is the first object of vision class 3, as SocSmallSim finds it; SocSmall robots
+    cannot play without one (TeamBots would crash on its first sensor read)."""
+    world.ball = next((o for o in world.objects if o.vision_class == BALL_VISION_CLASS), None)
+    players = [r for r in world.robots if getattr(r, "robot_kind", None) == SocSmallSim.robot_kind]
+    if not players:
+        return
+    if world.ball is None:
+        pos = scene.entities[players[0].id].pos
+        raise TbsimError(
+            "SocSmallSim robots need a ball: there is no object with vision class 3 "
+            "(a GolfBallSim) in the description",
+            pos,
+            scene.source_line(pos),
+        )
+    if not isinstance(world.ball, GolfBallSim):
+        pos = scene.entities[world.ball.id].pos
+        raise TbsimError(
+            "the first object with vision class 3 must be the ball (a GolfBallSim), "
+            f"not {type(world.ball).__name__}",
+            pos,
+            scene.source_line(pos),
+        )
+
+
+@hookimpl
+def tbsim_report_lines(report):  # type: ignore[no-untyped-def]
+    """Each goal as TeamBots prints it (``W E``), then the score."""
+    if "west" not in report:
+        return None
+    lines = [f"{w} {e}" for _, w, e in report.get("goals", ())]
+    lines.append(f"West {report['west']} - {report['east']} East")
+    return lines
+
+
+@hookimpl
+def tbsim_game_result(reports):  # type: ignore[no-untyped-def]
+    """A game's score is the sum over its trials; its goals are every trial's, in order."""
+    scored = [r for r in reports if "west" in r]
+    if not scored:
+        return None
+    goals: list[tuple[int, int, int]] = []
+    for r in scored:
+        goals.extend((int(t), int(w), int(e)) for t, w, e in r.get("goals", ()))
+    out: dict[str, Any] = {
+        "west_score": sum(int(r["west"]) for r in scored),
+        "east_score": sum(int(r["east"]) for r in scored),
+        "goals": tuple(goals),
+    }
+    return out
