@@ -2,13 +2,16 @@
 
 A sub-command lives in ``tbsim/commands/<name>.py`` and exposes ``register(subparsers)``. User
 errors (:class:`tbsim.errors.TbsimError`) are printed as ``FILE:LINE:COL: error: ...`` and give
-exit status 2; nothing a user can type produces a traceback.
+exit status 2; nothing a user can type produces a traceback. When the reader of the output goes
+away (``tbsim run ... | head``), tbsim stops quietly with status 141, as a Unix tool killed by
+SIGPIPE does.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 
@@ -63,7 +66,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
-        return int(args.func(args) or 0)
+        status = int(args.func(args) or 0)
+        sys.stdout.flush()  # a closed pipe shows here, not in the interpreter's exit
+        return status
+    except BrokenPipeError:
+        _silence_stdout()
+        return BROKEN_PIPE_STATUS
     except TbsimError as exc:
         print(exc.format(), file=sys.stderr)
         return exc.exit_status
@@ -74,8 +82,19 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("tbsim: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:
-        return 0
+
+
+#: 128 + SIGPIPE: what a shell reports for a Unix tool whose reader closed the pipe
+BROKEN_PIPE_STATUS = 141
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so that the interpreter's final flush cannot fail again."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
 
 
 if __name__ == "__main__":

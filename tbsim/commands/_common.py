@@ -1,4 +1,10 @@
-"""Options shared by the commands that load and run a scene (run, snapshot, batch, view)."""
+"""Every command-line option that more than one command takes, defined once.
+
+A command builds its parser from these (``add_scene_options`` for the commands that load and run
+one scene: run, snapshot, view; ``add_batch_options`` for batch and tournament; the single options
+for learn and experiment), and turns parsed arguments into :mod:`tbsim.api` calls with
+:func:`make_kernel`. Nothing below ``tbsim.commands`` sees argparse.
+"""
 
 from __future__ import annotations
 
@@ -9,29 +15,99 @@ from typing import Any
 from tbsim.errors import TbsimError
 
 
-def add_scene_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("file", metavar="FILE.dsc", help="the description file")
-    p.add_argument("--seed", type=int, help="override the scene's seed")
+# -- single options ------------------------------------------------------------------------------
+
+def add_file(p: argparse.ArgumentParser, metavar: str = "FILE.dsc",
+             help: str = "the description file") -> None:
+    p.add_argument("file", metavar=metavar, help=help)
+
+
+def add_seed(p: argparse.ArgumentParser, help: str = "override the scene's seed",
+             default: int | None = None) -> None:
+    p.add_argument("--seed", type=int, default=default, help=help)
+
+
+def add_timeout(p: argparse.ArgumentParser) -> None:
     p.add_argument("--timeout", type=int, metavar="MS", help="override the scene's timeout (ms)")
+
+
+def add_trials(p: argparse.ArgumentParser) -> None:
     p.add_argument("--trials", type=int, help="override the scene's number of trials")
+
+
+def add_path(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--path", action="append", default=[], metavar="DIR",
         help="directory whose modules may provide control systems (repeatable; like Java's classpath)",
     )
-    p.add_argument(
-        "--set", action="append", default=[], metavar="KEY=VALUE",
-        help="an option every control system sees, after the scene's dictionary (repeatable)",
-    )
+
+
+def add_set(p: argparse.ArgumentParser,
+            help: str = "an option every control system sees, after the scene's dictionary (repeatable)",
+            ) -> None:
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help=help)
+
+
+def add_math(p: argparse.ArgumentParser) -> None:
     mode = p.add_mutually_exclusive_group()
     mode.add_argument("--exact", dest="math", action="store_const", const="exact",
                       help="fdlibm math: bit-identical to Java TeamBots (the default)")
     mode.add_argument("--fast", dest="math", action="store_const", const="fast",
                       help="the platform's math library: faster, statistically equal games")
-    p.add_argument("--strict", action="store_true", help="turn .dsc warnings into errors")
+
+
+def add_strict(p: argparse.ArgumentParser, help: str = "turn .dsc warnings into errors") -> None:
+    p.add_argument("--strict", action="store_true", help=help)
+
+
+def add_reading(p: argparse.ArgumentParser) -> None:
+    """How to read unusual .dsc files (both off by default, as TeamBots reads them)."""
     p.add_argument("--block-comments", action="store_true",
                    help="treat /* ... */ as comments (TeamBots keeps their content live)")
     p.add_argument("--skip-extra-args", action="store_true",
                    help="skip extra numbers after a statement's last argument (containment fork files)")
+
+
+def add_jobs(p: argparse.ArgumentParser, help: str = "parallel games (default: all cores)") -> None:
+    p.add_argument("--jobs", "-j", type=int, metavar="N", help=help)
+
+
+def add_out(p: argparse.ArgumentParser, metavar: str, help: str) -> None:
+    p.add_argument("--out", "-o", required=True, metavar=metavar, help=help)
+
+
+def add_quiet(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
+
+
+def add_json(p: argparse.ArgumentParser, help: str = "print exactly one JSON object") -> None:
+    p.add_argument("--json", action="store_true", help=help)
+
+
+def add_scene_options(p: argparse.ArgumentParser) -> None:
+    """The scene file and everything that changes how it is read and run (run, snapshot, view)."""
+    add_file(p)
+    add_seed(p)
+    add_timeout(p)
+    add_trials(p)
+    add_path(p)
+    add_set(p)
+    add_math(p)
+    add_strict(p)
+    add_reading(p)
+
+
+# -- turning arguments into API calls ------------------------------------------------------------
+
+def check_jobs(args: argparse.Namespace) -> None:
+    if getattr(args, "jobs", None) is not None and args.jobs < 1:
+        raise TbsimError(f"--jobs {args.jobs}: must be at least 1")
+
+
+def math_of(args: argparse.Namespace) -> str:
+    from tbsim.kernel import DEFAULT_MATH
+
+    return getattr(args, "math", None) or DEFAULT_MATH
 
 
 def parse_sets(items: list[str]) -> dict[str, str]:
@@ -45,9 +121,10 @@ def parse_sets(items: list[str]) -> dict[str, str]:
 
 
 def load_scene(args: argparse.Namespace) -> Any:
-    from tbsim import dsc
+    """The command's scene, its warnings printed to stderr."""
+    from tbsim import api
 
-    scene = dsc.load(
+    scene = api.load(
         args.file,
         strict=getattr(args, "strict", False),
         block_comments=getattr(args, "block_comments", False),
@@ -59,20 +136,17 @@ def load_scene(args: argparse.Namespace) -> Any:
 
 
 def make_kernel(args: argparse.Namespace, scene: Any = None) -> Any:
-    from tbsim.kernel import DEFAULT_MATH, Kernel
-    from tbsim.plugins import build_registry, make_plugin_manager
+    """The kernel :func:`tbsim.api.make_kernel` builds from the command's scene options."""
+    from tbsim import api
 
     if scene is None:
         scene = load_scene(args)
-    pm = make_plugin_manager()
-    registry = build_registry(pm, paths=args.path)
-    return Kernel(
+    return api.make_kernel(
         scene,
-        registry=registry,
-        plugin_manager=pm,
-        math=args.math or DEFAULT_MATH,
         seed=args.seed,
         timeout=args.timeout,
         trials=args.trials,
+        math=math_of(args),
         options=parse_sets(args.set),
+        paths=args.path,
     )

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from tbsim.batch.driver import add_batch_options, play_from_args
+from tbsim.commands._batch import add_batch_options, play_from_args
 
 
 def register(sub: argparse._SubParsersAction) -> None:

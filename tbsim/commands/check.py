@@ -12,6 +12,7 @@ import json
 import sys
 from typing import Any
 
+from tbsim.commands._common import add_json, add_reading, add_strict
 from tbsim.dsc import load
 from tbsim.errors import TbsimError
 
@@ -23,18 +24,9 @@ def register(subparsers: Any) -> None:
         description="Parse TeamBots .dsc files as TeamBots 2.0e reads them; report each verdict.",
     )
     parser.add_argument("files", nargs="+", metavar="FILE", help=".dsc files to check")
-    parser.add_argument("--strict", action="store_true", help="treat warnings as errors")
-    parser.add_argument("--json", action="store_true", help="print the parsed scenes as JSON")
-    parser.add_argument(
-        "--block-comments",
-        action="store_true",
-        help="read /* ... */ as a block comment (TeamBots 2.0e does not)",
-    )
-    parser.add_argument(
-        "--skip-extra-args",
-        action="store_true",
-        help="skip extra numbers after a statement's last argument (TeamBots 2.0e rejects them)",
-    )
+    add_strict(parser, "treat warnings as errors")
+    add_json(parser, "print the parsed scenes as JSON")
+    add_reading(parser)
     parser.set_defaults(func=run)
 
 

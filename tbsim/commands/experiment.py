@@ -7,7 +7,7 @@ import argparse
 import os
 import sys
 
-from tbsim.errors import TbsimError
+from tbsim.commands._common import add_jobs, add_math, add_out, add_quiet, add_seed, check_jobs, math_of
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -19,30 +19,25 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("suite", choices=("paper",), help="the experiment suite")
     p.add_argument("--profile", choices=("quick", "full"), default="quick",
                    help="quick: a few minutes on 2 cores; full: 30 runs x 2000 episodes (hours)")
-    p.add_argument("--out", required=True, metavar="DIR", help="output directory")
-    p.add_argument("--jobs", type=int, help="parallel worker processes (default: CPUs)")
+    add_out(p, "DIR", "output directory")
+    add_jobs(p, "parallel worker processes (default: all cores)")
     p.add_argument("--only", metavar="NAMES",
                    help="comma-separated experiments, e.g. table1,fig9 (default: all)")
-    p.add_argument("--seed", type=int, default=1, help="seed of run 0 (run r uses seed+r)")
-    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
-    mode = p.add_mutually_exclusive_group()
-    mode.add_argument("--exact", dest="math", action="store_const", const="exact",
-                      help="fdlibm math, reproducible across platforms (the default)")
-    mode.add_argument("--fast", dest="math", action="store_const", const="fast",
-                      help="the platform's math library (faster)")
+    add_seed(p, "seed of run 0 (run r uses seed+r)", default=1)
+    add_quiet(p)
+    add_math(p)
     p.set_defaults(func=experiment)
 
 
 def experiment(args: argparse.Namespace) -> int:
     from tbsim.experiments.suite import run_paper
 
-    if args.jobs is not None and args.jobs < 1:
-        raise TbsimError(f"--jobs must be at least 1 (got {args.jobs})")
+    check_jobs(args)
     only = [s.strip() for s in args.only.split(",") if s.strip()] if args.only else None
     command = "tbsim experiment " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else \
         f"tbsim experiment paper --profile {args.profile} --out {args.out}"
     res = run_paper(args.out, profile_name=args.profile, jobs=args.jobs, only=only,
-                    seed=args.seed, math=args.math or "exact",
+                    seed=args.seed, math=math_of(args),
                     progress=False if args.quiet else None, command=command)
     if not args.quiet:
         verdicts: dict[str, int] = {}

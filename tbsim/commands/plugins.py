@@ -5,11 +5,13 @@ from __future__ import annotations
 import argparse
 import json
 
+from tbsim.commands._common import add_json, add_path
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("plugins", help="list registered objects, robots and control systems")
-    p.add_argument("--path", action="append", default=[], metavar="DIR")
-    p.add_argument("--json", action="store_true")
+    add_path(p)
+    add_json(p, "print the names as JSON")
     p.set_defaults(func=plugins)
 
 

@@ -1,22 +1,28 @@
-"""``tbsim run FILE.dsc``: run a scene headless and print the outcome."""
+"""``tbsim run FILE.dsc``: run a scene headless and print the outcome.
+
+The summary knows no domain: for each trial it prints the lines every domain's
+``tbsim_report_lines`` hook makes of the trial's report (soccer: the goals and the score; forage:
+what was picked up and delivered), then the trial's length, seed and math.
+"""
 
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
+from typing import Any
 
-from tbsim.commands._common import add_scene_options, make_kernel
+from tbsim.commands._common import add_json, add_quiet, add_scene_options, make_kernel
 from tbsim.errors import TbsimError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="run a scene headless and print the outcome",
-                       description="Run a .dsc scene headless; for soccer, print the score and goals.")
+                       description="Run a .dsc scene headless and print each trial's outcome "
+                                   "(for soccer, each goal and the score).")
     add_scene_options(p)
-    p.add_argument("--json", action="store_true", help="print exactly one JSON object")
-    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    add_json(p)
+    add_quiet(p)
     p.add_argument("--frames", metavar="DIR", help="write an SVG frame every --every steps into DIR")
     p.add_argument("--every", type=int, default=1, metavar="K",
                    help="frame interval in steps (for --frames and --record)")
@@ -41,62 +47,51 @@ def run(args: argparse.Namespace) -> int:
         result = watch(args, autostart=True)
         if result is None:  # the window was closed before the run ended
             return 0
+        hooks = None
     elif args.record:
         from tbsim.render.record import Recorder
 
         kernel = make_kernel(args)
         result = Recorder(kernel, args.record, fps=args.fps, every=args.every).run()
+        hooks = kernel.pm.hook
     else:
-        result = _run_headless(args)
-    _print_result(args, result)
+        kernel = make_kernel(args)
+        result = _run_headless(args, kernel)
+        hooks = kernel.pm.hook
+    if args.json:
+        sys.stdout.write(result.to_json() + "\n")
+    elif not args.quiet:
+        for line in summary_lines(result, hooks):
+            print(line)
     return 0
 
 
-def _run_headless(args: argparse.Namespace):  # type: ignore[no-untyped-def]
-    kernel = make_kernel(args)
+def _run_headless(args: argparse.Namespace, kernel: Any) -> Any:
     if args.frames:
         from tbsim.render.frames import FrameWriter
 
         os.makedirs(args.frames, exist_ok=True)
-        writer = FrameWriter(kernel, args.frames, args.every)
-        result = writer.run()
-    else:
-        result = kernel.run()
-    return result
+        return FrameWriter(kernel, args.frames, args.every).run()
+    return kernel.run()
 
 
-def _print_result(args: argparse.Namespace, result) -> None:  # type: ignore[no-untyped-def]
-    if args.json:
-        json.dump(result.to_json_dict(), sys.stdout)
-        sys.stdout.write("\n")
-    elif not args.quiet:
-        for trial in result.trials:
-            rep = trial.report
-            for sim_ms, w, e in rep.get("goals", ()):
-                print(f"{w} {e}")
-            if "west" in rep:
-                print(
-                    f"trial {trial.trial + 1}: West {rep['west']} - {rep['east']} East "
-                    f"({trial.steps} steps, {trial.sim_time_ms} ms simulated, seed {result.seed}, "
-                    f"{result.math} math{_impl(result.math)})"
-                )
-            else:
-                print(f"trial {trial.trial + 1}: {trial.steps} steps, {trial.sim_time_ms} ms simulated")
-            if "scenario" in rep:
-                outcomes = ", ".join(f"{n} {o}" for o, n in sorted((rep.get("outcomes") or {}).items()))
-                mean = rep.get("mean_return")
-                print(f"  {rep['scenario']}: {rep.get('episodes', 0)} episodes ({outcomes or 'none ended'})"
-                      + (f", mean return {mean:.3f}" if mean is not None else ""))
-            forage = rep.get("forage")
-            if forage:
-                def counts(kind: str) -> str:
-                    items = forage.get(kind) or {}
-                    total = sum(items.values())
-                    detail = ", ".join(f"{n} {c}" for c, n in sorted(items.items()))
-                    return f"{total}" + (f" ({detail})" if detail else "")
+def summary_lines(result: Any, hooks: Any = None) -> list[str]:
+    """Per trial, every domain's lines for its report, then ``trial N: ... steps ...``.
 
-                print(f"  picked up {counts('picked_up')}; delivered {counts('delivered')}; "
-                      f"remaining {counts('remaining')}")
+    ``hooks`` is a plugin manager's hook relay (default: the built-in and installed plugins').
+    """
+    if hooks is None:
+        from tbsim.plugins import make_plugin_manager
+
+        hooks = make_plugin_manager().hook
+    lines: list[str] = []
+    for trial in result.trials:
+        # pluggy calls the last registered plugin first: reversed, built-in domains come first
+        for domain_lines in reversed(hooks.tbsim_report_lines(report=trial.report)):
+            lines.extend(domain_lines)
+        lines.append(f"trial {trial.trial + 1}: {trial.steps} steps, {trial.sim_time_ms} ms "
+                     f"simulated (seed {result.seed}, {result.math} math{_impl(result.math)})")
+    return lines
 
 
 def _impl(math: str) -> str:

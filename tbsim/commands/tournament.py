@@ -13,7 +13,7 @@ import io
 import os
 from pathlib import Path
 
-from tbsim.batch.driver import add_batch_options, play_from_args
+from tbsim.commands._batch import add_batch_options, play_from_args
 from tbsim.errors import TbsimError
 
 

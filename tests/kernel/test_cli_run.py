@@ -31,8 +31,9 @@ def test_plain_output_prints_goal_lines_then_the_score(tmp_path):
     proc = tbsim("run", STOCK, "--seed", "3", "--timeout", "100000", "--fast")
     assert proc.returncode == 0
     lines = proc.stdout.splitlines()
-    assert lines[-1].startswith("trial 1: West ")
-    for line in lines[:-1]:
+    assert lines[-1].startswith("trial 1: 2001 steps, 100000 ms simulated (seed 3, fast math")
+    assert lines[-2].startswith("West ") and lines[-2].endswith(" East")  # the soccer plugin's line
+    for line in lines[:-2]:
         w, e = line.split()
         assert w.isdigit() and e.isdigit()
 

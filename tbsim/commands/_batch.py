@@ -1,0 +1,92 @@
+"""The command-line side shared by ``tbsim batch`` and ``tbsim tournament``: their options, their
+checks, and the call into :func:`tbsim.batch.driver.run_batch`."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+
+from tbsim.batch.driver import run_batch
+from tbsim.batch.games import PreparedRun, prepare
+from tbsim.batch.specs import GameResult, RunSpec, parse_seeds
+from tbsim.commands._common import (
+    add_file,
+    add_jobs,
+    add_math,
+    add_out,
+    add_path,
+    add_set,
+    add_strict,
+    add_timeout,
+    check_jobs,
+    load_scene,
+    math_of,
+    parse_sets,
+)
+from tbsim.errors import TbsimError
+
+
+def add_batch_options(p: argparse.ArgumentParser) -> None:
+    """Options both commands take: the scene's (without --seed: --seeds) and the batch's."""
+    add_file(p)
+    p.add_argument("--seeds", metavar="LIST",
+                   help="seeds to play, e.g. 1-30 or 1,4,10-12 (default: the scene's own seed)")
+    add_timeout(p)
+    add_path(p)
+    add_set(p)
+    add_math(p)
+    add_strict(p)
+    add_jobs(p)
+    p.add_argument("--backend", choices=("process", "dask", "ray"), default="process",
+                   help="where games run: local processes (default), a dask or a ray cluster")
+    p.add_argument("--address", metavar="ADDR",
+                   help="dask scheduler (tcp://host:8786) or ray address (auto, ray://host:10001); "
+                        "default: start a local cluster")
+    p.add_argument("--wall-limit", type=float, metavar="S",
+                   help="kill a game that runs longer than S seconds of wall time (recorded as timeout)")
+    add_out(p, "RESULTS.csv", "results file, one row per game; rerunning the command resumes it")
+    p.add_argument("--retry-failed", action="store_true",
+                   help="when resuming, play again the games recorded as failed or timed out")
+    p.add_argument("--no-progress", dest="progress", action="store_const", const=False, default=None,
+                   help="no progress bar (it is shown only on a terminal anyway)")
+
+
+def check_batch_args(args: argparse.Namespace) -> None:
+    check_jobs(args)
+    if args.wall_limit is not None and not args.wall_limit > 0:
+        raise TbsimError(f"--wall-limit {args.wall_limit:g}: must be positive")
+    if args.timeout is not None and args.timeout <= 0:
+        raise TbsimError(f"--timeout {args.timeout}: must be positive for a batch (games must end)")
+    if args.address and args.backend == "process":
+        raise TbsimError("--address needs --backend dask or --backend ray")
+
+
+def seeds_of(args: argparse.Namespace) -> list[int | None]:
+    if args.seeds is None:
+        return [None]
+    return list(parse_seeds(args.seeds))
+
+
+def play_from_args(
+    args: argparse.Namespace, pairs: Sequence[tuple[str | None, str | None]]
+) -> tuple[list[PreparedRun], list[GameResult]]:
+    """What `tbsim batch` and `tbsim tournament` share: every seed × (west, east) pairing of the
+    command's scene, run (or resumed) into ``args.out``; failures are listed on stderr."""
+    check_batch_args(args)
+    options = parse_sets(args.set)
+    scene = load_scene(args)
+    specs = [RunSpec(file=args.file, scene=scene, seed=seed, west=w, east=e, options=options,
+                     math=math_of(args), timeout=args.timeout, paths=tuple(args.path))
+             for seed in seeds_of(args) for w, e in pairs]
+    runs = prepare(specs)
+    results, resumed = run_batch(runs, args.out, jobs=args.jobs, backend=args.backend,
+                                 address=args.address, wall_limit=args.wall_limit,
+                                 retry_failed=args.retry_failed, progress=args.progress)
+    if resumed:
+        print(f"resumed {args.out}: {resumed} games were already there", file=sys.stderr)
+    for r in results:
+        if not r.ok:
+            print(f"{r.west_team} v {r.east_team} seed {r.seed}: {r.status}: {r.error}",
+                  file=sys.stderr)
+    return runs, results
