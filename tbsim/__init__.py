@@ -3,7 +3,16 @@
 TeamBots is Copyright (c) 1999, 2000 Tucker Balch, Georgia Tech Research Corporation (GTRC)
 and Carnegie Mellon University (CMU). tbsim is a derivative work that reproduces its behaviour,
 constants and file format; see README.md and COPYRIGHT_TeamBots.txt.
+
+The public Python API (see the README's "Python API"): :func:`load` a scene, :func:`run` it,
+or step it with a :class:`Kernel`; results are dataclasses with ``to_json()``.
 """
+
+from __future__ import annotations
+
+import os
+import sys
+from typing import TYPE_CHECKING, Any
 
 __version__ = "0.1.0"
 
@@ -12,6 +21,78 @@ ACKNOWLEDGEMENT = (
     "Tucker Balch, GTRC and CMU. All rights reserved."
 )
 
-from tbsim import _checkout  # noqa: E402
+__all__ = ["ACKNOWLEDGEMENT", "Kernel", "RunContext", "RunResult", "TrialResult", "load", "run",
+           "__version__"]
 
-_checkout.map_top_level_folders(__path__[0])
+#: name -> "module:attribute", imported on first use so that ``import tbsim`` stays cheap
+_API = {
+    "load": "tbsim.api:load",
+    "run": "tbsim.api:run",
+    "Kernel": "tbsim.kernel.kernel:Kernel",
+    "RunContext": "tbsim.kernel.context:RunContext",
+    "RunResult": "tbsim.kernel.results:RunResult",
+    "TrialResult": "tbsim.kernel.results:TrialResult",
+}
+
+if TYPE_CHECKING:
+    from tbsim.api import load, run
+    from tbsim.kernel.context import RunContext
+    from tbsim.kernel.kernel import Kernel
+    from tbsim.kernel.results import RunResult, TrialResult
+
+
+# -- running from a source checkout without installing -----------------------------------------
+# setup.py installs the top-level controllers/ and descriptions/ folders as tbsim.controllers and
+# tbsim.descriptions. In a checkout that is not installed (python -m tbsim, python -m pytest from its
+# root) they stand beside tbsim/; this finder gives them the same two names, and no other, so code
+# sees one layout wherever it runs. An installed wheel has the folders inside tbsim/ and skips it;
+# an editable install maps the same folders through setuptools' own finder, which runs first.
+
+#: package name -> folder at the top of the checkout (the mapping setup.py installs)
+_MAPPED = {"tbsim.controllers": "controllers", "tbsim.descriptions": "descriptions"}
+
+
+class _CheckoutFinder:
+    """Finds exactly the mapped packages (their sub-modules follow from ``__path__``)."""
+
+    def __init__(self, folders: dict[str, str]) -> None:
+        self.folders = folders
+
+    def find_spec(self, fullname: str, path: Any = None, target: Any = None) -> Any:
+        folder = self.folders.get(fullname)
+        if folder is None:
+            return None
+        import importlib.util
+
+        return importlib.util.spec_from_file_location(
+            fullname, os.path.join(folder, "__init__.py"), submodule_search_locations=[folder])
+
+
+def _map_checkout_folders(package_dir: str) -> None:
+    """Install the finder if ``package_dir`` is a checkout's ``tbsim/`` lacking the mapped packages."""
+    root = os.path.dirname(os.path.abspath(package_dir))
+    if not os.path.isfile(os.path.join(root, "setup.py")):
+        return
+    folders = {}
+    for name, folder in _MAPPED.items():
+        inside = os.path.join(package_dir, name.rsplit(".", 1)[-1])
+        beside = os.path.join(root, folder)
+        if not os.path.isdir(inside) and os.path.isfile(os.path.join(beside, "__init__.py")):
+            folders[name] = beside
+    if folders and not any(isinstance(f, _CheckoutFinder) for f in sys.meta_path):
+        sys.meta_path.append(_CheckoutFinder(folders))
+
+
+_map_checkout_folders(__path__[0])
+
+
+def __getattr__(name: str) -> Any:
+    target = _API.get(name)
+    if target is None:
+        raise AttributeError(f"module 'tbsim' has no attribute {name!r}")
+    import importlib
+
+    module, _, attr = target.partition(":")
+    value = getattr(importlib.import_module(module), attr)
+    globals()[name] = value
+    return value
