@@ -1,0 +1,6 @@
+"""Architecture tests: the import-graph helper on the path."""
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).parent))
