@@ -21,13 +21,14 @@ ACKNOWLEDGEMENT = (
     "Tucker Balch, GTRC and CMU. All rights reserved."
 )
 
-__all__ = ["ACKNOWLEDGEMENT", "Kernel", "RunContext", "RunResult", "TrialResult", "load", "run",
-           "__version__"]
+__all__ = ["ACKNOWLEDGEMENT", "Kernel", "RunContext", "RunResult", "TrialResult", "load",
+           "make_kernel", "run", "__version__"]
 
 #: name -> "module:attribute", imported on first use so that ``import tbsim`` stays cheap
 _API = {
     "load": "tbsim.api:load",
     "run": "tbsim.api:run",
+    "make_kernel": "tbsim.api:make_kernel",
     "Kernel": "tbsim.kernel.kernel:Kernel",
     "RunContext": "tbsim.kernel.context:RunContext",
     "RunResult": "tbsim.kernel.results:RunResult",
@@ -35,7 +36,7 @@ _API = {
 }
 
 if TYPE_CHECKING:
-    from tbsim.api import load, run
+    from tbsim.api import load, make_kernel, run
     from tbsim.kernel.context import RunContext
     from tbsim.kernel.kernel import Kernel
     from tbsim.kernel.results import RunResult, TrialResult

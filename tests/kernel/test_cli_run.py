@@ -79,3 +79,15 @@ def test_unwritable_output_is_an_error_not_a_traceback(tmp_path):
     blocker.write_text("")
     proc = tbsim("run", STOCK, "--timeout", "100", "--frames", blocker / "frames")
     assert proc.returncode == 2 and "Traceback" not in proc.stderr
+
+
+def test_a_closed_pipe_ends_the_command_quietly():
+    """``tbsim check --json ... | head -1``: the reader goes away; no "Broken pipe" error, no
+    traceback, and the status of a Unix tool killed by SIGPIPE (128 + 13). The output (far more
+    than a pipe holds) cannot all be written before the reader closes."""
+    proc = subprocess.Popen([sys.executable, "-m", "tbsim", "check", "--json", *[str(STOCK)] * 12],
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc.stdout.close()
+    err = proc.stderr.read()
+    assert proc.wait() == 141
+    assert err == ""

@@ -1,0 +1,85 @@
+"""One import name everywhere: controllers/ and descriptions/ are tbsim.controllers and
+tbsim.descriptions, in a checkout, an editable install and a wheel, with no symlinks."""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_the_checkout_has_no_symlinks():
+    links = [str(p.relative_to(ROOT)) for folder in ("tbsim", "controllers", "descriptions", "tests")
+             for p in (ROOT / folder).rglob("*") if p.is_symlink()]
+    assert links == []
+
+
+def _setup_packages() -> tuple[list[str], dict[str, str]]:
+    pytest.importorskip("setuptools")
+    from distutils.core import run_setup  # setuptools' copy
+
+    here = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        dist = run_setup("setup.py", stop_after="init")
+    finally:
+        os.chdir(here)
+    return list(dist.packages), dict(dist.package_dir or {})
+
+
+def test_setup_installs_the_folders_only_inside_tbsim():
+    packages, package_dir = _setup_packages()
+    assert all(p == "tbsim" or p.startswith("tbsim.") for p in packages), packages
+    assert {"tbsim.controllers", "tbsim.controllers.soccer", "tbsim.controllers.learning",
+            "tbsim.descriptions"} <= set(packages)
+    assert package_dir == {"tbsim.controllers": "controllers", "tbsim.descriptions": "descriptions"}
+
+
+def _python(code: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+
+
+def test_the_top_level_folder_cannot_be_imported_under_a_second_name():
+    proc = _python("import controllers")
+    assert proc.returncode != 0
+    assert "import this package as tbsim.controllers" in proc.stderr
+
+
+def test_a_registered_team_is_the_class_its_module_defines():
+    proc = _python(
+        "import sys\n"
+        "from tbsim.plugins import build_registry\n"
+        "from tbsim.controllers.soccer.basicteam import BasicTeam\n"
+        "factory = build_registry().lookup('control', 'BasicTeam')\n"
+        "cls = factory.resolve() if hasattr(factory, 'resolve') else factory\n"
+        "print(cls is BasicTeam, 'controllers' in sys.modules)\n")
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.split() == ["True", "False"]
+
+
+@pytest.mark.skipif(importlib.util.find_spec("wheel") is None,
+                    reason="building a wheel needs the 'wheel' package")
+def test_a_wheel_holds_only_tbsim(tmp_path):
+    src = tmp_path / "src"
+    for name in ("tbsim", "controllers", "descriptions"):
+        shutil.copytree(ROOT / name, src / name, ignore=shutil.ignore_patterns("__pycache__"))
+    for name in ("setup.py", "setup.cfg", "pyproject.toml", "README.md", "LICENSE",
+                 "COPYRIGHT_TeamBots.txt"):
+        shutil.copy(ROOT / name, src / name)
+    proc = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
+                           "-q", "-w", str(tmp_path / "dist"), str(src)], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    (wheel,) = (tmp_path / "dist").glob("tbsim-*.whl")
+    names = zipfile.ZipFile(wheel).namelist()
+    tops = {n.split("/")[0] for n in names}
+    assert tops == {"tbsim", next(t for t in tops if t.endswith(".dist-info"))}
+    assert "tbsim/controllers/soccer/basicteam.py" in names
+    assert "tbsim/descriptions/robocup.dsc" in names
