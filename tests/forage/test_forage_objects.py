@@ -22,7 +22,7 @@ from tbsim.objects.terrain import (
 )
 from tbsim.render.canvas import RecordingCanvas
 
-from tests.forage.forage_kit import make_world, physics_step
+from forage_kit import make_world, physics_step
 
 
 def _obj(cls, x=0.0, y=0.0, theta=0.0, r=0.1, vc=0, seed=0):

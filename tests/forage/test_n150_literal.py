@@ -7,7 +7,7 @@ import pytest
 from tbsim import dsc
 from tbsim.kernel import Kernel
 
-from tests.forage.literal_n150 import make_literal
+from literal_n150 import make_literal
 
 N150 = "EDU.gatech.cc.is.abstractrobot.MultiForageN150Sim"
 SIM = "EDU.gatech.cc.is.simulation"

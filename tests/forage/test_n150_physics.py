@@ -11,7 +11,7 @@ from tbsim.objects.attractor import AttractorSim
 from tbsim.objects.obstacle import ObstacleSim
 from tbsim.objects.terrain import ImpassableTerrainSim, RoadSim, SlowTerrainSim
 
-from tests.forage.forage_kit import make_world, physics_step, robot_at
+from forage_kit import make_world, physics_step, robot_at
 
 
 def test_constants_and_initial_state():

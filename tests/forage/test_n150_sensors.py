@@ -12,7 +12,7 @@ from tbsim.objects.bin import BinSim
 from tbsim.objects.linear import LinearObstacleSim
 from tbsim.objects.obstacle import ObstacleSim
 
-from tests.forage.forage_kit import make_world, physics_step, robot_at
+from forage_kit import make_world, physics_step, robot_at
 
 
 def _polar(r, deg):

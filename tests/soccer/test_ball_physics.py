@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from tbsim.soccer.ball import PLAY
-from tests.soccer.worldkit import make_world, physics_step, set_ball
+from worldkit import make_world, physics_step, set_ball
 
 
 def test_ball_is_put_at_centre_by_the_load_step_and_play_starts():

@@ -6,7 +6,7 @@ import math
 
 from tbsim import jmath as jm
 from tbsim.geometry.units import PI2
-from tests.soccer.worldkit import make_world, physics_step, place_robot, set_ball
+from worldkit import make_world, physics_step, place_robot, set_ball
 
 STOCK = [(-1.2, 1), (-0.5, 1), (-0.15, 1), (-0.15, 1), (-0.15, 1),
          (1.2, 2), (0.5, 2), (0.15, 2), (0.15, 2), (0.15, 2)]
