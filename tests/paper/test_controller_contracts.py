@@ -13,7 +13,7 @@ from paperkit import INTERCEPTION, SHOOTING, start
 
 def _controller_state(ctl):  # type: ignore[no-untyped-def]
     """Everything observe() could move: the controller's and its adapter's attributes."""
-    skip = {"robot", "abstract_robot", "referee", "agent", "adapter", "options", "settings"}
+    skip = {"robot", "abstract_robot", "referee", "agent", "adapter", "options", "settings", "context"}
     mine = {k: copy.copy(v) for k, v in vars(ctl).items() if k not in skip}
     adapter = {k: copy.copy(v) for k, v in vars(ctl.adapter).items()
                if k not in ("robot", "ball", "goalie")}

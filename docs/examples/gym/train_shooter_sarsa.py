@@ -67,10 +67,11 @@ def main() -> None:
     returns = train(args.episodes, args.seed, max(1, args.report_every))
     if args.check_native:
         from tbsim.envs.session import scene_path
-        from tbsim.experiments.runner import RunSpec, execute_run
+        from tbsim.experiments.runner import LearningRunSpec, execute_run
 
-        native = execute_run(RunSpec(scenario=scene_path("shooting"), run=0, seed=args.seed,
-                                     episodes=args.episodes, save_weights=False))
+        native = execute_run(LearningRunSpec(scenario=scene_path("shooting"), run=0,
+                                             seed=args.seed, episodes=args.episodes,
+                                             save_weights=False))
         same = list(native.returns) == returns
         print("native tbsim learn run of the same seed:",
               "identical returns" if same else "DIFFERENT returns")
