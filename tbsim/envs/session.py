@@ -14,6 +14,7 @@ import os
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from tbsim.api import option_strings
 from tbsim.envs.external import (
     EXTERNAL_CONTROL_NAMES,
     ExternalControl,
@@ -118,17 +119,6 @@ def with_control(scene: Any, replacements: Mapping[int, str]) -> Any:
     for index, name in replacements.items():
         entities[index] = dataclasses.replace(entities[index], control_class=name)
     return dataclasses.replace(scene, entities=tuple(entities))
-
-
-def option_strings(options: Mapping[str, Any] | None) -> dict[str, str]:
-    """Options as the control systems receive them: strings (booleans as true/false)."""
-    out: dict[str, str] = {}
-    for key, value in (options or {}).items():
-        if isinstance(value, bool):
-            out[str(key)] = "true" if value else "false"
-        else:
-            out[str(key)] = str(value)
-    return out
 
 
 class KernelSession:

@@ -35,7 +35,8 @@ class World:
     #: objects whose ``step`` does something (static objects are skipped by the kernel)
     movers: list[Any] = field(default_factory=list)
     dictionary: TBDictionary = field(default_factory=TBDictionary)
-    #: the soccer ball / referee: the first object with vision class 3, if any
+    #: the soccer ball / referee (the first object of vision class 3), set by the soccer plugin's
+    #: tbsim_world_built hook; None in worlds of other domains
     ball: Any = None
     #: kernel time (ms) of the step being run
     sim_time: int = 0
