@@ -70,13 +70,15 @@ def make_kernel(
     is West); ``options`` are what ``--set`` gives; ``paths`` are ``--path`` directories;
     ``plugins`` are extra plugin objects (modules or instances with ``@hookimpl`` functions).
     """
-    from tbsim.batch.specs import with_teams
     from tbsim.kernel.kernel import Kernel
     from tbsim.plugins import build_registry, make_plugin_manager
 
     if isinstance(scene, (str, os.PathLike)):
         scene = load(scene)
-    scene = with_teams(scene, west, east)
+    if west or east:
+        from tbsim.batch.specs import with_teams
+
+        scene = with_teams(scene, west, east)
     pm = make_plugin_manager(plugins)
     registry = build_registry(pm, paths=tuple(os.fspath(p) for p in paths))
     return Kernel(scene, registry=registry, plugin_manager=pm, math=math, seed=seed,
