@@ -14,7 +14,7 @@ import os
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from tbsim import jmath
+from tbsim.api import option_strings
 from tbsim.envs.external import (
     EXTERNAL_CONTROL_NAMES,
     ExternalControl,
@@ -121,17 +121,6 @@ def with_control(scene: Any, replacements: Mapping[int, str]) -> Any:
     return dataclasses.replace(scene, entities=tuple(entities))
 
 
-def option_strings(options: Mapping[str, Any] | None) -> dict[str, str]:
-    """Options as the control systems receive them: strings (booleans as true/false)."""
-    out: dict[str, str] = {}
-    for key, value in (options or {}).items():
-        if isinstance(value, bool):
-            out[str(key)] = "true" if value else "false"
-        else:
-            out[str(key)] = str(value)
-    return out
-
-
 class KernelSession:
     """One kernel trial of ``scene``: built like a native run, stepped one step at a time."""
 
@@ -147,9 +136,8 @@ class KernelSession:
 
     def step(self) -> bool:
         """One simulation step (every control system, then the physics); True if the trial ended
-        (the scene's timeout)."""
-        if jmath.mode() != self.math:  # another environment of this process uses the other mode
-            jmath.use(self.math)
+        (the scene's timeout). The kernel computes in its own run's math mode, whatever other
+        environments of this process use."""
         ended = self.kernel.step()
         self.ended = ended
         return ended

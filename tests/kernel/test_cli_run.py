@@ -31,8 +31,9 @@ def test_plain_output_prints_goal_lines_then_the_score(tmp_path):
     proc = tbsim("run", STOCK, "--seed", "3", "--timeout", "100000", "--fast")
     assert proc.returncode == 0
     lines = proc.stdout.splitlines()
-    assert lines[-1].startswith("trial 1: West ")
-    for line in lines[:-1]:
+    assert lines[-1].startswith("trial 1: 2001 steps, 100000 ms simulated (seed 3, fast math")
+    assert lines[-2].startswith("West ") and lines[-2].endswith(" East")  # the soccer plugin's line
+    for line in lines[:-2]:
         w, e = line.split()
         assert w.isdigit() and e.isdigit()
 
@@ -78,3 +79,15 @@ def test_unwritable_output_is_an_error_not_a_traceback(tmp_path):
     blocker.write_text("")
     proc = tbsim("run", STOCK, "--timeout", "100", "--frames", blocker / "frames")
     assert proc.returncode == 2 and "Traceback" not in proc.stderr
+
+
+def test_a_closed_pipe_ends_the_command_quietly():
+    """``tbsim check --json ... | head -1``: the reader goes away; no "Broken pipe" error, no
+    traceback, and the status of a Unix tool killed by SIGPIPE (128 + 13). The output (far more
+    than a pipe holds) cannot all be written before the reader closes."""
+    proc = subprocess.Popen([sys.executable, "-m", "tbsim", "check", "--json", *[str(STOCK)] * 12],
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc.stdout.close()
+    err = proc.stderr.read()
+    assert proc.wait() == 141
+    assert err == ""

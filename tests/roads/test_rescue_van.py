@@ -9,7 +9,7 @@ from tbsim.objects.attractor import AttractorSim
 from tbsim.objects.terrain import ImpassableTerrainSim
 from tbsim.roads.builtins import tbsim_report_lines
 from tbsim.roads.van import RescueVanSim
-from tests.forage.forage_kit import make_world
+from forage_kit import make_world
 
 VAN = (RescueVanSim, (0.0, 0.0, 0.0, 0.0, 2))
 

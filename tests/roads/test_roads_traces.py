@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.roads.trace_kit import read_trace, replay
+from trace_kit import read_trace, replay
 
 DATA = Path(__file__).parent / "data"
 

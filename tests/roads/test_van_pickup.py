@@ -18,7 +18,7 @@ from tbsim.kernel import Kernel
 from tbsim.kernel.control import OK
 from tbsim.plugins import build_registry
 from tbsim.roads.control import ControlSystemRescueVan
-from tests.roads.trace_kit import read_trace, state_of
+from trace_kit import read_trace, state_of
 
 DATA = Path(__file__).parent / "data"
 

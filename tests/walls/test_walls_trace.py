@@ -12,7 +12,7 @@ import logging
 from pathlib import Path
 
 from tbsim.controllers.walls.schemademo import SchemaDemo
-from tests.roads.trace_kit import replay
+from trace_kit import replay
 
 DATA = Path(__file__).parent / "data"
 
