@@ -1,6 +1,6 @@
 """Stock TeamBots control systems (teams) and learning controllers, registered as tbsim plugins.
 
-This folder is the package ``tbsim.controllers`` (setup.py maps it); imported under any other
+This folder is the package ``tbsim.controllers`` (setup.cfg maps it); imported under any other
 name its classes would be second copies that fail ``isinstance`` checks, so that is refused.
 """
 

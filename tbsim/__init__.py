@@ -43,13 +43,13 @@ if TYPE_CHECKING:
 
 
 # -- running from a source checkout without installing -----------------------------------------
-# setup.py installs the top-level controllers/ and descriptions/ folders as tbsim.controllers and
+# setup.cfg installs the top-level controllers/ and descriptions/ folders as tbsim.controllers and
 # tbsim.descriptions. In a checkout that is not installed (python -m tbsim, python -m pytest from its
 # root) they stand beside tbsim/; this finder gives them the same two names, and no other, so code
 # sees one layout wherever it runs. An installed wheel has the folders inside tbsim/ and skips it;
 # an editable install maps the same folders through setuptools' own finder, which runs first.
 
-#: package name -> folder at the top of the checkout (the mapping setup.py installs)
+#: package name -> folder at the top of the checkout (the mapping setup.cfg installs)
 _MAPPED = {"tbsim.controllers": "controllers", "tbsim.descriptions": "descriptions"}
 
 
@@ -72,7 +72,7 @@ class _CheckoutFinder:
 def _map_checkout_folders(package_dir: str) -> None:
     """Install the finder if ``package_dir`` is a checkout's ``tbsim/`` lacking the mapped packages."""
     root = os.path.dirname(os.path.abspath(package_dir))
-    if not os.path.isfile(os.path.join(root, "setup.py")):
+    if not os.path.isfile(os.path.join(root, "setup.cfg")):
         return
     folders = {}
     for name, folder in _MAPPED.items():

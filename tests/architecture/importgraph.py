@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-#: source folder -> the package name it installs as (setup.py's mapping)
+#: source folder -> the package name it installs as (setup.cfg's mapping)
 SOURCES = {"tbsim": "tbsim", "controllers": "tbsim.controllers"}
 
 

@@ -24,15 +24,19 @@ def test_the_checkout_has_no_symlinks():
 
 def _setup_packages() -> tuple[list[str], dict[str, str]]:
     pytest.importorskip("setuptools")
-    from distutils.core import run_setup  # setuptools' copy
+    from setuptools.config.setupcfg import read_configuration
 
-    here = os.getcwd()
-    os.chdir(ROOT)
-    try:
-        dist = run_setup("setup.py", stop_after="init")
-    finally:
-        os.chdir(here)
-    return list(dist.packages), dict(dist.package_dir or {})
+    options = read_configuration(ROOT / "setup.cfg")["options"]
+    return list(options["packages"]), dict(options["package_dir"])
+
+
+def _package_folders() -> set[str]:
+    """Every folder with an ``__init__.py``, by the name it installs under."""
+    names = {".".join(p.parent.relative_to(ROOT).parts) for p in (ROOT / "tbsim").rglob("__init__.py")}
+    for folder, name in (("controllers", "tbsim.controllers"), ("descriptions", "tbsim.descriptions")):
+        names |= {".".join((name, *p.parent.relative_to(ROOT / folder).parts))
+                  for p in (ROOT / folder).rglob("__init__.py")}
+    return names
 
 
 def test_setup_installs_the_folders_only_inside_tbsim():
@@ -41,6 +45,18 @@ def test_setup_installs_the_folders_only_inside_tbsim():
     assert {"tbsim.controllers", "tbsim.controllers.soccer", "tbsim.controllers.learning",
             "tbsim.descriptions"} <= set(packages)
     assert package_dir == {"tbsim.controllers": "controllers", "tbsim.descriptions": "descriptions"}
+
+
+def test_setup_cfg_lists_every_package_folder():
+    packages, _ = _setup_packages()
+    assert sorted(packages) == sorted(_package_folders())
+
+
+def test_there_is_no_setup_py_logic():
+    """setup.cfg holds the packaging; a setup.py may only declare compiled extensions."""
+    setup_py = ROOT / "setup.py"
+    if setup_py.exists():
+        assert "package_dir" not in setup_py.read_text()
 
 
 def _python(code: str) -> subprocess.CompletedProcess[str]:
@@ -71,9 +87,10 @@ def test_a_wheel_holds_only_tbsim(tmp_path):
     src = tmp_path / "src"
     for name in ("tbsim", "controllers", "descriptions"):
         shutil.copytree(ROOT / name, src / name, ignore=shutil.ignore_patterns("__pycache__"))
-    for name in ("setup.py", "setup.cfg", "pyproject.toml", "README.md", "LICENSE",
-                 "COPYRIGHT_TeamBots.txt"):
-        shutil.copy(ROOT / name, src / name)
+    for name in ("setup.cfg", "pyproject.toml", "README.md", "LICENSE",
+                 "COPYRIGHT_TeamBots.txt", "setup.py"):
+        if (ROOT / name).exists():
+            shutil.copy(ROOT / name, src / name)
     proc = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
                            "-q", "-w", str(tmp_path / "dist"), str(src)], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
