@@ -10,7 +10,10 @@ from tbsim.plugins import hookimpl
 
 from tbsim.controllers.soccer.aikhomog import AIKHomoG
 from tbsim.controllers.soccer.basicteam import BasicTeam
+from tbsim.controllers.soccer.brianteam import BrianTeam
+from tbsim.controllers.soccer.brispec import BriSpec
 from tbsim.controllers.soccer.gotoball import GoToBall
+from tbsim.controllers.soccer.junteamheterog import JunTeamHeteroG
 from tbsim.controllers.soccer.kechze import Kechze
 from tbsim.controllers.soccer.schemademo import SchemaDemo
 
@@ -21,6 +24,15 @@ STOCK_TEAMS = {
     "SchemaDemo": SchemaDemo,
     "AIKHomoG": AIKHomoG,
     "Kechze": Kechze,
+    "BrianTeam": BrianTeam,
+    "BriSpec": BriSpec,
+    "JunTeamHeteroG": JunTeamHeteroG,
+}
+
+#: Other names a stock scene uses for a team: TeamBots' own commdemo.dsc names BriSpec by a
+#: package the distribution's (package-less) class does not have.
+STOCK_ALIASES = {
+    "BriSpec": ("JavaSoccer.teams.BriSpec",),
 }
 
 
@@ -28,4 +40,4 @@ STOCK_TEAMS = {
 def tbsim_register(register):  # type: ignore[no-untyped-def]
     """Register every stock team as a ``control`` factory."""
     for name, cls in STOCK_TEAMS.items():
-        register("control", name, cls)
+        register("control", name, cls, aliases=STOCK_ALIASES.get(name, ()))
