@@ -29,10 +29,12 @@ STOCK_TEAMS = {
     "JunTeamHeteroG": JunTeamHeteroG,
 }
 
-#: Other names a stock scene uses for a team: TeamBots' own commdemo.dsc names BriSpec by a
-#: package the distribution's (package-less) class does not have.
+#: Other names a stock scene uses for a team: TeamBots' own commdemo.dsc names its two teams
+#: with a package the distribution's (package-less) classes do not have. An alias only applies
+#: once its team is in STOCK_TEAMS.
 STOCK_ALIASES = {
     "BriSpec": ("JavaSoccer.teams.BriSpec",),
+    "CommTeam": ("JavaSoccer.teams.CommTeam",),
 }
 
 
