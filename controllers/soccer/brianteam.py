@@ -20,6 +20,9 @@ Java's ``static`` fields (who was last reported nearest the ball / our goal) are
 context's ``shared_state("BrianTeam")``, shared by BrianTeam and BriSpec robots as Java's class
 statics are; Java only writes them in debugging code switched off at compile time, so they never
 change a game. The debug messages go to logging.
+
+Deterministic: no random numbers, no clock. tbsim replays Java's games goal for goal in exact
+mode (``tests/teams/test_teams1_reference_games.py``).
 """
 
 from __future__ import annotations

@@ -9,6 +9,9 @@ BrianTeam.
 It shares BrianTeam's Java statics (``shared_state("BrianTeam")``). The goalie's
 "Goalie clear the ball!" message goes to logging. TeamBots' stock ``commdemo.dsc`` names this
 class ``JavaSoccer.teams.BriSpec``; it is registered under that name too.
+
+Deterministic: no random numbers, no clock. tbsim replays Java's games goal for goal in exact
+mode (``tests/teams/test_teams1_reference_games.py``).
 """
 
 from __future__ import annotations

@@ -21,6 +21,9 @@ live in ``shared_state("JunTeamHeteroG")``, shared by every JunTeamHeteroG robot
 sides when both play it, indexed by player number as in Java) and reset by every robot's
 ``configure``, as the original's ``configure`` resets them. The side is therefore the side of the
 last robot configured: in a JunTeamHeteroG-vs-itself game both teams play as East.
+
+Deterministic: no random numbers, no clock. tbsim replays Java's games goal for goal in exact
+mode (``tests/teams/test_teams1_reference_games.py``).
 """
 
 from __future__ import annotations
@@ -206,7 +209,8 @@ class JunTeamHeteroG(ControlSystem):
             if (
                 abs(robot.get_steer_heading(self.ctime) - goal.t) < _FACING
                 and goal.r < _KICK_RANGE
-                and (not self.near_goal_zone(self.gplayer) and not self.near_center_zone(self.gplayer))
+                and not self.near_goal_zone(self.gplayer)
+                and not self.near_center_zone(self.gplayer)
             ):
                 self.attemptkick = True
         else:

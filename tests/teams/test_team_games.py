@@ -87,7 +87,8 @@ def games() -> list[tuple[Recorder, object]]:
 
 def test_every_team_plays_whole_games_on_both_sides_without_errors(games):
     sides = {(rec.teams["W"], "W") for rec, _ in games} | {(rec.teams["E"], "E") for rec, _ in games}
-    assert sides == {(t, s) for t in STOCK_TEAMS for s in "WE"}
+    # the first five stock teams (the later ones have their own whole-game tests)
+    assert sides == {(t, s) for t in list(STOCK_TEAMS)[:5] for s in "WE"}
     for rec, game in games:
         assert rec.bad_status == [], rec.teams
         assert rec.bad_command == [], rec.teams

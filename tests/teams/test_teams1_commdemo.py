@@ -61,7 +61,9 @@ def test_the_stock_file_names_brispec_with_a_package_tbsim_resolves():
     scene = dsc.load(COMMDEMO)
     west = [r.control_class for r in scene.robots][:5]
     assert west == ["JavaSoccer.teams.BriSpec"] * 5
-    assert REGISTRY.lookup("control", "JavaSoccer.teams.BriSpec") is REGISTRY.lookup("control", "BriSpec")
+    brispec = REGISTRY.lookup("control", "BriSpec")
+    assert brispec is not None
+    assert REGISTRY.lookup("control", "JavaSoccer.teams.BriSpec") is brispec
 
 
 def test_brispec_on_the_commdemo_field_matches_java_for_500_steps():

@@ -43,7 +43,8 @@ def test_junteam_memory_is_shared_by_player_number_and_counts_roles():
     assert all(r == 4 for r in roles[0])  # player 0 always plays stopper (role 4)
     assert all(r in (1, 3) for row in roles[1:] for r in row)  # centres and dribblers only
     # ten robots move in and out of five rows of memory: each count is of the latest changes
-    counts = [shared[k] for k in ("goalkeeper", "center", "tackler", "dribbler", "stopper", "defender")]
+    names = ("goalkeeper", "center", "tackler", "dribbler", "stopper", "defender")
+    counts = [shared[k] for k in names]
     assert counts[0] == counts[2] == counts[5] == 0
     assert counts[4] == 1  # both teams' player 0 enter "stopper" once, the second one sees it set
     assert len(shared["ball_locations"]) == MEMORY
