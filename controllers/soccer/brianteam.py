@@ -139,20 +139,22 @@ class BrianTeam(ControlSystem):
         return not self.i_am_on_west_team()
 
     def i_am_closest_to(self, something: Vec2) -> bool:
-        """No teammate (fresh sensor copies) is nearer to ``something`` than me by over 5 cm."""
-        robot = self.robot
+        """No teammate is nearer to ``something`` than me by over 5 cm.
+
+        The original asks the sensors again for the teammates and, per teammate, for my
+        position; within a step they return the same values as ``ego_teammates`` (still
+        unmodified when this is called) and ``me``, so those are used.
+        """
         me = self.me
         sx = something.x
         sy = something.y
-        for m in robot.get_teammates(self.curr_time):
+        x = me.x - sx
+        y = me.y - sy
+        mine = sqrt(x * x + y * y)
+        for m in self.ego_teammates:
             x = (m.x + me.x) - sx
             y = (m.y + me.y) - sy
-            theirs = sqrt(x * x + y * y)
-            p = robot.get_position(self.curr_time)
-            x = p.x - sx
-            y = p.y - sy
-            mine = sqrt(x * x + y * y)
-            if theirs < mine - CLOSEST_FUDGE:
+            if sqrt(x * x + y * y) < mine - CLOSEST_FUDGE:
                 return False
         return True
 

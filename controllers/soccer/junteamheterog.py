@@ -32,7 +32,7 @@ import logging
 from math import sqrt
 
 from tbsim import jmath as jm
-from tbsim.geometry.units import PI
+from tbsim.geometry.units import PI, PI2
 from tbsim.geometry.vec2 import Vec2
 from tbsim.kernel.control import OK, ControlSystem
 
@@ -78,10 +78,15 @@ _HALF_PI = PI / 2
 def _polar_copy(src: Vec2) -> Vec2:
     """``v = Vec2(0, 0); v.sett(src.t); v.setr(src.r)``: src rebuilt from its polar form.
 
-    The x and y that sett computes from r = 0 are overwritten by setr, so only setr's survive.
+    The x and y that sett computes from r = 0 are overwritten by setr, so only sett's [0, 2π]
+    loops are done here before setr: the same four fields, two trig calls fewer.
     """
-    v = Vec2(0.0, 0.0)
-    v.sett(src.t)
+    t = src.t
+    while t > PI2:
+        t -= PI2
+    while t < 0.0:
+        t += PI2
+    v = Vec2.raw(0.0, 0.0, t, 0.0)
     v.setr(src.r)
     return v
 
@@ -329,10 +334,8 @@ def _closest_to(objects: list[Vec2], point: Vec2) -> Vec2:
     """The object (itself) nearest ``point``, its distance measured from its polar rebuild."""
     dist = INFINITY
     result = Vec2(0.0, 0.0)
-    temp = Vec2(0.0, 0.0)
     for o in objects:
-        temp.sett(o.t)
-        temp.setr(o.r)
+        temp = _polar_copy(o)  # the original reuses one vector: sett then setr, the same fields
         temp.sub(point)
         if temp.r < dist:
             result = o
