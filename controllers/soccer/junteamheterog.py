@@ -103,7 +103,7 @@ def _fresh_statics() -> dict:
         "ball_locations": [Vec2(0.0, 0.0) for _ in range(MEMORY)],
         "player_locations": [[Vec2(0.0, 0.0) for _ in range(MEMORY)] for _ in range(PLAYERS)],
         "player_positions": [[UNDEFINED] * MEMORY for _ in range(PLAYERS)],
-        "side": EASTSIDE,
+        "side": 0,  # set by configure
     }
 
 
@@ -118,7 +118,7 @@ class JunTeamHeteroG(ControlSystem):
         shared = self.shared = self.context.shared_state("JunTeamHeteroG")
         shared.clear()  # every robot's configure re-initialises the statics
         shared.update(_fresh_statics())
-        shared["side"] = -1 if robot.get_our_goal(self.ctime).x < 0 else 1
+        shared["side"] = WESTSIDE if robot.get_our_goal(self.ctime).x < 0 else EASTSIDE
         self.nextmove = Vec2(0.0, 0.0)
         self.attemptkick = False
         self.nextposition = 0
