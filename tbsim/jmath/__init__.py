@@ -22,6 +22,7 @@ tan = _math.tan
 atan = _math.atan
 atan2 = _math.atan2
 acos = _math.acos
+asin = _math.asin
 log = _math.log
 sqrt = _math.sqrt  # correctly rounded in both languages; here for symmetry
 
@@ -30,15 +31,15 @@ _mode = "fast"
 
 def use(mode: str) -> None:
     """Select the math library for the whole process: ``"fast"`` or ``"exact"``."""
-    global sin, cos, tan, atan, atan2, acos, log, _mode
+    global sin, cos, tan, atan, atan2, acos, asin, log, _mode
     if mode == "fast":
         sin, cos, atan2, acos, log = _math.sin, _math.cos, _math.atan2, _math.acos, _math.log
-        tan, atan = _math.tan, _math.atan
+        tan, atan, asin = _math.tan, _math.atan, _math.asin
     elif mode == "exact":
         from tbsim.jmath import fdlibm
 
         sin, cos, atan2, acos, log = fdlibm.sin, fdlibm.cos, fdlibm.atan2, fdlibm.acos, fdlibm.log
-        tan, atan = fdlibm.tan, fdlibm.atan
+        tan, atan, asin = fdlibm.tan, fdlibm.atan, fdlibm.asin
     else:
         raise ValueError(f"unknown math mode {mode!r}; choose one of {', '.join(MODES)}")
     _mode = mode

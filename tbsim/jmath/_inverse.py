@@ -1,4 +1,4 @@
-"""fdlibm ``atan``, ``atan2`` and ``acos``, bit-identical to Java's StrictMath (and Math).
+"""fdlibm ``atan``, ``atan2``, ``acos`` and ``asin``, bit-identical to Java's StrictMath (and Math).
 
 ``atan2``'s common case (both arguments finite and non-zero, |y/x| well inside 2^±60) runs an
 inlined ``atan`` with float-only tests; every other case goes through a literal port of
@@ -16,7 +16,7 @@ from math import frexp as _frexp
 from math import ldexp as _ldexp
 from math import sqrt as _sqrt
 
-from tbsim.jmath._bits import DEFAULT_NAN, from_words, high_word, high_word_bound
+from tbsim.jmath._bits import DEFAULT_NAN, from_bits, from_words, high_word, high_word_bound, to_bits
 
 _INF = float("inf")
 
@@ -80,6 +80,10 @@ _QS2 = from_words(0x40002AE5, 0x9C598AC8)  # 2.02094576023350569471e+00
 _QS3 = from_words(0xBFE6066C, 0x1B8D0159)  # -6.88283971605453293030e-01
 _QS4 = from_words(0x3FB3B8C5, 0xB12E9282)  # 7.70381505559019352791e-02
 _ACOS_TINY = high_word_bound(0x3C600000)  # ix <= 0x3c600000: |x| ~< 2^-57
+# e_asin.c: the same rational approximation, plus pi/4 and two thresholds.
+_PIO4_HI = from_words(0x3FE921FB, 0x54442D18)  # 7.85398163397448278999e-01
+_ASIN_TINY = from_words(0x3E400000)  # ix < 0x3e400000: |x| < 2^-27
+_ASIN_NEAR_ONE = from_words(0x3FEF3333)  # ix >= 0x3fef3333: |x| > 0.975
 
 
 def atan(x: float) -> float:
@@ -256,3 +260,38 @@ def acos(x: float) -> float:
     if x != x:
         return x + x
     return DEFAULT_NAN  # |x| > 1: (x-x)/(x-x)
+
+
+def asin(x: float) -> float:
+    """Java ``StrictMath.asin`` (fdlibm ``e_asin.c``; ``Math.asin`` delegates to it)."""
+    ax = x if x >= 0.0 else -x
+    if ax < 0.5:
+        if ax < _ASIN_TINY:
+            return x  # huge + x > one always holds: x itself (signed zeros kept)
+        t = x * x
+        p = t * (_PS0 + t * (_PS1 + t * (_PS2 + t * (_PS3 + t * (_PS4 + t * _PS5)))))
+        q = 1.0 + t * (_QS1 + t * (_QS2 + t * (_QS3 + t * _QS4)))
+        w = p / q
+        return x + x * w
+    if ax < 1.0:
+        w = 1.0 - ax
+        t = w * 0.5
+        p = t * (_PS0 + t * (_PS1 + t * (_PS2 + t * (_PS3 + t * (_PS4 + t * _PS5)))))
+        q = 1.0 + t * (_QS1 + t * (_QS2 + t * (_QS3 + t * _QS4)))
+        s = _sqrt(t)
+        if ax >= _ASIN_NEAR_ONE:
+            w = p / q
+            t = _PIO2_HI - (2.0 * (s + s * w) - _PIO2_LO)
+        else:
+            w = from_bits(to_bits(s) & 0xFFFFFFFF00000000)  # s with its low word cleared
+            c = (t - w * w) / (s + w)
+            r = p / q
+            p = 2.0 * s * r - (_PIO2_LO - 2.0 * c)
+            q = _PIO4_HI - 2.0 * w
+            t = _PIO4_HI - (p - q)
+        return t if x > 0.0 else -t
+    if ax == 1.0:
+        return x * _PIO2_HI + x * _PIO2_LO
+    if x != x:
+        return x + x  # (x-x)/(x-x) of a NaN: the NaN itself
+    return DEFAULT_NAN  # |x| > 1

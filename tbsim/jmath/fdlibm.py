@@ -7,7 +7,7 @@ games; these functions do not (they match all of ``spec/fdlibm-vectors.txt``, an
 ``tests/jmath/data/tan-atan-vectors.txt``).
 
 Exported: :func:`sin`, :func:`cos`, :func:`tan`, :func:`atan`, :func:`atan2` (y, x), :func:`acos`,
-:func:`log`, each float -> float. They are the compiled accelerator (``_cfdlibm.c``, built on first
+:func:`asin`, :func:`log`, each float -> float. They are the compiled accelerator (``_cfdlibm.c``, built on first
 use by :mod:`tbsim.jmath._cbuild` and used only after it reproduces known Java results bit for bit)
 when it is available, else the pure-Python port (:mod:`tbsim.jmath.fdlibm_py`); the two give the
 same bits, the compiled one about ten times faster. :data:`IMPLEMENTATION` says which is in use
@@ -32,6 +32,7 @@ tan: Callable[[float], float]
 atan: Callable[[float], float]
 atan2: Callable[[float, float], float]
 acos: Callable[[float], float]
+asin: Callable[[float], float]
 log: Callable[[float], float]
 
 _compiled = _cbuild.load_compiled()
@@ -44,4 +45,7 @@ else:
 
     IMPLEMENTATION = "python"
 
-__all__ = ["IMPLEMENTATION", "acos", "atan", "atan2", "cos", "log", "sin", "tan"]
+# asin has no compiled twin: only one stock team calls it, rarely.
+from tbsim.jmath.fdlibm_py import asin  # noqa: E402
+
+__all__ = ["IMPLEMENTATION", "acos", "asin", "atan", "atan2", "cos", "log", "sin", "tan"]

@@ -9,9 +9,9 @@ Algorithm: Sun fdlibm 5.3 (Copyright (C) 1993 Sun Microsystems, freely usable wi
 
 from __future__ import annotations
 
-from tbsim.jmath._inverse import acos, atan, atan2
+from tbsim.jmath._inverse import acos, asin, atan, atan2
 from tbsim.jmath._log import log
 from tbsim.jmath._tan import tan
 from tbsim.jmath._trig import cos, sin
 
-__all__ = ["acos", "atan", "atan2", "cos", "log", "sin", "tan"]
+__all__ = ["acos", "asin", "atan", "atan2", "cos", "log", "sin", "tan"]
