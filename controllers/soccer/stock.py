@@ -10,8 +10,12 @@ from tbsim.plugins import hookimpl
 
 from tbsim.controllers.soccer.aikhomog import AIKHomoG
 from tbsim.controllers.soccer.basicteam import BasicTeam
+from tbsim.controllers.soccer.commteam import CommTeam
+from tbsim.controllers.soccer.dteam import DTeam
 from tbsim.controllers.soccer.gotoball import GoToBall
 from tbsim.controllers.soccer.kechze import Kechze
+from tbsim.controllers.soccer.loneforwardteamhomog import LoneForwardTeamHomoG
+from tbsim.controllers.soccer.mattihetero import MattiHetero
 from tbsim.controllers.soccer.schemademo import SchemaDemo
 
 #: .dsc name → control-system class, in the spec's priority order.
@@ -21,6 +25,11 @@ STOCK_TEAMS = {
     "SchemaDemo": SchemaDemo,
     "AIKHomoG": AIKHomoG,
     "Kechze": Kechze,
+    # issue 15, part teams2
+    "CommTeam": CommTeam,
+    "DTeam": DTeam,
+    "MattiHetero": MattiHetero,
+    "LoneForwardTeamHomoG": LoneForwardTeamHomoG,
 }
 
 
