@@ -24,14 +24,25 @@ def register(sub: argparse._SubParsersAction) -> None:
                     "seed, print the standings (3 points a win, 1 a draw) and the head-to-head "
                     "table, write one CSV row per game (--out, resumable) and the standings CSV.")
     add_batch_options(p)
-    p.add_argument("--teams", required=True, metavar="A,B,...", help="comma-separated control systems")
+    p.add_argument("--teams", required=True, metavar="A,B,...|all",
+                   help="comma-separated control systems, or 'all': every stock SoccerBots team")
     p.add_argument("--self-play", action="store_true", help="also play each team against itself")
     p.add_argument("--table", metavar="TABLE.csv",
                    help="standings CSV (default: the --out file's name with -table added)")
     p.set_defaults(func=run)
 
 
+def stock_teams() -> list[str]:
+    """The registered names of TeamBots' stock SoccerBots teams, in their registry order."""
+    from tbsim.controllers.soccer.stock import STOCK_TEAMS
+
+    return list(STOCK_TEAMS)
+
+
 def parse_teams(text: str) -> list[str]:
+    """``A,B,...`` as a list of names; ``all`` is every stock SoccerBots team."""
+    if text.strip() == "all":
+        return stock_teams()
     teams = [t.strip() for t in text.split(",")]
     if any(not t for t in teams):
         raise TbsimError(f"--teams {text!r}: empty team name")
