@@ -253,7 +253,10 @@ class MattiHetero(ControlSystem):
         return distance(self._closest_teammate_to(behind), behind) > behind.r * 0.9
 
     def _i_have_ball(self) -> bool:
-        return self._i_am_closest_to(self.ball) and abs(normalize_zero(self.theirgoal.t - self.ball.t)) < PI / 2
+        """Nearest the ball, with the ball on the near side of their goal's bearing."""
+        if not self._i_am_closest_to(self.ball):
+            return False
+        return abs(normalize_zero(self.theirgoal.t - self.ball.t)) < PI / 2
 
     def _shot_value(self, theta: float) -> float:
         """How good a kick along ``theta`` is: a pass lead for each teammate within 0.4 m, plus

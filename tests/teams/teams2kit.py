@@ -10,7 +10,8 @@ import json
 import logging
 from pathlib import Path
 
-JAVA_GAMES = json.loads((Path(__file__).resolve().parent / "data" / "java_games_teams2.json").read_text())["games"]
+_DATA = Path(__file__).resolve().parent / "data" / "java_games_teams2.json"
+JAVA_GAMES = json.loads(_DATA.read_text(encoding="utf-8"))["games"]
 
 COMMTEAM_LOG = "tbsim.controllers.soccer.commteam"
 MATTI_LOG = "tbsim.controllers.soccer.mattihetero"

@@ -69,7 +69,7 @@ def test_ring_buffer_cursors_read_as_javas_circular_buffer_enumeration() -> None
     assert early.has_more_elements() and early.next_element().val == "150"
 
 
-def test_player_2_reads_player_3s_message_in_the_next_step_and_logs_not_prints(capsys) -> None:  # type: ignore[no-untyped-def]
+def test_player_2_reads_player_3s_message_a_step_later_and_logs_it(capsys: pytest.CaptureFixture[str]) -> None:
     game = new_game("CommTeam", "SchemaDemo", seed=1)
     three = _west(game, 3)
     two = _west(game, 2)
