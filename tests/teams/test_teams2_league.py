@@ -1,5 +1,6 @@
 """``tbsim tournament FILE --teams all``: every stock SoccerBots team (STOCK_TEAMS, in order) meets
-every other on both sides; each of them plays a (short) game on both sides without error."""
+every other on both sides; each of them plays a (short) game on both sides without error. A
+league of twenty teams is 380 games: about 25 ms of CPU each at this timeout."""
 
 from __future__ import annotations
 
