@@ -12,9 +12,13 @@ from tbsim.controllers.soccer.aikhomog import AIKHomoG
 from tbsim.controllers.soccer.basicteam import BasicTeam
 from tbsim.controllers.soccer.brianteam import BrianTeam
 from tbsim.controllers.soccer.brispec import BriSpec
+from tbsim.controllers.soccer.commteam import CommTeam
+from tbsim.controllers.soccer.dteam import DTeam
 from tbsim.controllers.soccer.gotoball import GoToBall
 from tbsim.controllers.soccer.junteamheterog import JunTeamHeteroG
 from tbsim.controllers.soccer.kechze import Kechze
+from tbsim.controllers.soccer.loneforwardteamhomog import LoneForwardTeamHomoG
+from tbsim.controllers.soccer.mattihetero import MattiHetero
 from tbsim.controllers.soccer.schemademo import SchemaDemo
 
 #: .dsc name → control-system class, in the spec's priority order.
@@ -27,6 +31,10 @@ STOCK_TEAMS = {
     "BrianTeam": BrianTeam,
     "BriSpec": BriSpec,
     "JunTeamHeteroG": JunTeamHeteroG,
+    "CommTeam": CommTeam,
+    "DTeam": DTeam,
+    "MattiHetero": MattiHetero,
+    "LoneForwardTeamHomoG": LoneForwardTeamHomoG,
 }
 
 #: Other names a stock scene uses for a team: TeamBots' own commdemo.dsc names its two teams
