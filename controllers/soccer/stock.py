@@ -10,6 +10,9 @@ from tbsim.plugins import hookimpl
 
 from tbsim.controllers.soccer.aikhomog import AIKHomoG
 from tbsim.controllers.soccer.basicteam import BasicTeam
+from tbsim.controllers.soccer.daveheterog import DaveHeteroG
+from tbsim.controllers.soccer.doogheterog import DoogHeteroG
+from tbsim.controllers.soccer.dooghomog import DoogHomoG
 from tbsim.controllers.soccer.gotoball import GoToBall
 from tbsim.controllers.soccer.kechze import Kechze
 from tbsim.controllers.soccer.schemademo import SchemaDemo
@@ -21,6 +24,9 @@ STOCK_TEAMS = {
     "SchemaDemo": SchemaDemo,
     "AIKHomoG": AIKHomoG,
     "Kechze": Kechze,
+    "DaveHeteroG": DaveHeteroG,
+    "DoogHeteroG": DoogHeteroG,
+    "DoogHomoG": DoogHomoG,
 }
 
 
