@@ -10,9 +10,9 @@ Kept quirks: the door-4 states test door **3**'s visibility (copy-and-paste in t
 targets include channel 2 (the other robot and the grey obstacles of the stock scene); at step 0
 the fingers are 0.0, which closes the gripper and cancels the trigger mode set in configure.
 
-Deliberate difference: the search noise's initial timer and heading come from the control
-system's seeded ``math_random`` and its later headings from ``Random(seed)``; TeamBots used
-``Math.random()`` and a clock-seeded ``Random``.
+Deliberate difference: TeamBots draws the search noise's initial timer and heading from
+``Math.random()`` and seeds its later headings from the wall clock; tbsim draws them from the
+robot's seeded ``math_random`` stream and a seed mixed from the run's seed (``clock_seed``).
 """
 
 from __future__ import annotations
@@ -127,8 +127,8 @@ class ForageAAAI97(ControlSystemMFN150):
         to_blind3 = v_LinearAttraction_v(0.0, 0.0, blind3)
         to_door4 = v_LinearAttraction_v(0.0, 0.0, closest_door4)
         to_blind4 = v_LinearAttraction_v(0.0, 0.0, blind4)
-        # TeamBots seeds this generator from the wall clock; tbsim uses the control system's seed
-        search_noise = v_Noise_(30, self.math_random, self.seed)
+        # TeamBots seeds this generator from the wall clock: a seed from the run's streams instead
+        search_noise = v_Noise_(30, self.math_random, self.clock_seed("search noise clock"))
         swirl_search = v_Swirl_vav(2.0, safety, obs, search_noise)
 
         search = weighted_sum((avoid, 2.0), (search_noise, 1.0), (swirl_search, 1.0))

@@ -8,17 +8,16 @@ system (:class:`tbsim.kernel.control.ControlSystem`): TeamBots' ``Configure()``/
 
 **Deliberate difference:** TeamBots' forage teams draw from Java's unseeded ``Math.random()`` and,
 in one case, a clock-seeded ``Random``. :attr:`ControlSystemSN150.math_random` is the seeded
-substitute: a ``java.util.Random`` per control system, seeded from its loader seed (salted so that
-it is independent of a ``Random(seed)`` the team makes itself).
+substitute: the run's stream for this robot (:func:`tbsim.randomness.math_random`, key
+``(team class name, robot id, "Math.random")``), independent across seeds and robots and carried
+on across trials; :meth:`ControlSystemSN150.clock_seed` stands for ``System.currentTimeMillis()``.
 """
 
 from __future__ import annotations
 
 from tbsim.jrandom import JavaRandom
 from tbsim.kernel.control import ControlSystem
-
-#: XOR-ed into a control system's seed to seed its Math.random() substitute ("Math")
-MATH_RANDOM_SALT = 0x4D617468
+from tbsim.randomness import math_random
 
 
 class ControlSystemSN150(ControlSystem):
@@ -31,8 +30,12 @@ class ControlSystemSN150(ControlSystem):
     def math_random(self) -> JavaRandom:
         """The seeded stand-in for Java's process-wide ``Math.random()`` (``next_double()``)."""
         if self._math_random is None:
-            self._math_random = JavaRandom(self.seed ^ MATH_RANDOM_SALT)
+            self._math_random = math_random(self.context, type(self).__name__, self.robot.get_id(), "Math.random")
         return self._math_random
+
+    def clock_seed(self, purpose: str) -> int:
+        """A seed standing for the wall clock a team seeds a ``Random`` from (``purpose`` names it)."""
+        return self.context.random_seed(type(self).__name__, self.robot.get_id(), purpose)
 
 
 class ControlSystemMFN150(ControlSystemSN150):

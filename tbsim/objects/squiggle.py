@@ -11,7 +11,10 @@ rectangle on every draw; tbsim keeps the headless value always.
 
 **Deliberate difference:** TeamBots draws the headings from Java's unseeded process-wide
 ``Math.random()``, so every scene with a squiggle ball was irreproducible. tbsim draws them, in
-the same places, from the ball's own ``rando = java.util.Random(loader seed)``.
+the same places, from the run's stream for this ball (:func:`tbsim.randomness.math_random`, key
+``("SquiggleBallSim", id, "heading")``): independent across seeds and balls (docs/randomness.md).
+The first heading, drawn by Java's constructor, is drawn when the ball joins the world (the run's
+streams live there); nothing reads the velocity in between.
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ from typing import TYPE_CHECKING
 from tbsim.geometry.units import PI2
 from tbsim.geometry.vec2 import Vec2
 from tbsim.objects.attractor import AttractorSim
+from tbsim.randomness import math_random
 
 if TYPE_CHECKING:
     from tbsim.kernel.world import World
@@ -37,16 +41,17 @@ class SquiggleBallSim(AttractorSim):
         super().init(x, y, theta, radius, fg, bg, vision_class, id, seed)
         self.accumtime = 0.0
         self.velocity = Vec2(0.0, SPEED)
-        self.velocity.sett(self._random_heading())
         self._obstacles: list = []
         self._pushables: list = []
 
     def _random_heading(self) -> float:
-        """``Math.random() × 2π``, from the ball's seeded generator."""
-        return self.rando.next_double() * PI2
+        """``Math.random() × 2π``, from the ball's stream of the run."""
+        return self._random.next_double() * PI2
 
     def bind(self, world: "World") -> None:
         super().bind(world)
+        self._random = math_random(world.context, "SquiggleBallSim", self.id, "heading")
+        self.velocity.sett(self._random_heading())
         self._obstacles = [o for o in world.objects if o.is_obstacle and o is not self]
         # (pushable, whether its closest point is its centre: then |x − ppx| bounds it)
         self._pushables = [(o, bool(getattr(o, "closest_is_center", False)))

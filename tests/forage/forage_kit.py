@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from tbsim import jmath
 from tbsim.forage.robot import MultiForageN150Sim
+from tbsim.kernel.context import RunContext
 from tbsim.kernel.world import World
 
 
@@ -13,6 +14,7 @@ def make_world(objects, math="exact", seed=3):
     Returns the world with ids and seeds in order, bound, after the load-time zero step."""
     jmath.use(math)
     world = World(bounds=(-5.0, 5.0, -5.0, 5.0))
+    world.context = RunContext(math=math, seed=seed)  # the run's seeded streams (squiggle balls)
     s = seed
     for cls, args in objects:
         o = cls()
