@@ -66,6 +66,11 @@ def make_kernel(args: argparse.Namespace, scene: Any = None) -> Any:
         scene = load_scene(args)
     pm = make_plugin_manager()
     registry = build_registry(pm, paths=args.path)
+    if getattr(args, "strict", False):
+        from tbsim.kernel.names import scene_name_warnings
+
+        for w in scene_name_warnings(scene, registry):  # the loader only logs these
+            raise TbsimError(w.message, w.pos, w.source_line)
     return Kernel(
         scene,
         registry=registry,

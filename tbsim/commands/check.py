@@ -8,12 +8,15 @@ as ``FILE:LINE:COL: error: message`` with the line and a caret. Exit 0 when ever
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 from typing import Any
 
 from tbsim.dsc import load
 from tbsim.errors import TbsimError
+from tbsim.kernel.names import scene_name_warnings
+from tbsim.plugins import build_registry, make_plugin_manager
 
 
 def register(subparsers: Any) -> None:
@@ -38,9 +41,23 @@ def register(subparsers: Any) -> None:
     parser.set_defaults(func=run)
 
 
+def _with_name_warnings(scene: Any, registry: Any, strict: bool) -> Any:
+    """The scene with the loader's ambiguous-name warnings added in line order (the first one
+    raised as an error under ``strict``, as ``run --strict`` does)."""
+    extra = scene_name_warnings(scene, registry)
+    if not extra:
+        return scene
+    if strict:
+        w = extra[0]
+        raise TbsimError(w.message, w.pos, w.source_line)
+    merged = sorted(scene.warnings + tuple(extra), key=lambda w: (w.pos.line, w.pos.col) if w.pos else (0, 0))
+    return dataclasses.replace(scene, warnings=tuple(merged))
+
+
 def run(args: argparse.Namespace) -> int:
     failed = 0
     results: list[dict[str, Any]] = []
+    registry = build_registry(make_plugin_manager())
     for name in args.files:
         try:
             scene = load(
@@ -49,6 +66,7 @@ def run(args: argparse.Namespace) -> int:
                 block_comments=args.block_comments,
                 skip_extra_args=args.skip_extra_args,
             )
+            scene = _with_name_warnings(scene, registry, args.strict)
         except TbsimError as exc:
             failed += 1
             if args.json:

@@ -8,14 +8,15 @@ Class names resolve only through the plugin registry (and ``--path`` directories
 
 from __future__ import annotations
 
+import logging
 import traceback
 from collections.abc import Mapping
-from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from tbsim.errors import SourcePos, TbsimError
+from tbsim.errors import SourcePos, TbsimError, TbsimWarning
 from tbsim.kernel.context import RunContext
 from tbsim.kernel.control import ControlSystem
+from tbsim.kernel.names import accepts, resolve_control, resolve_object
 from tbsim.kernel.world import TBDictionary, World
 from tbsim.plugins.registry import Registry
 
@@ -23,6 +24,8 @@ if TYPE_CHECKING:
     from tbsim.dsc.model import RobotEntity, Scene
 
 MAX_OBJECTS = 1000
+
+log = logging.getLogger(__name__)
 
 
 class ControllerError(TbsimError):
@@ -98,7 +101,7 @@ def build_world(
     for ident, e in enumerate(scene.entities):
         seed = resets.get(ident, seed)
         if isinstance(e, RobotEntity):
-            factory = registry.resolve("robot", e.robot_class, e.pos, _source_line(scene, e.pos))
+            factory = _resolve_named(registry, "robot", e.robot_class, e.pos, scene)
             robot = factory()
             robot.init(e.x, e.y, e.theta, 0.0, e.fg, e.bg, e.vision_class, ident, seed)
             seed += 1
@@ -124,7 +127,7 @@ def build_world(
             world.controllers.append(controller)
             robot_lines.append((controller, e))
         elif isinstance(e, LinearObjectEntity):
-            factory = registry.resolve("object", e.class_name, e.pos, _source_line(scene, e.pos))
+            factory = _resolve_named(registry, "object", e.class_name, e.pos, scene)
             obj = factory()
             if not hasattr(obj, "init_linear"):
                 raise TbsimError(
@@ -137,7 +140,7 @@ def build_world(
             seed += 1
             world.objects.append(obj)
         elif isinstance(e, ObjectEntity):
-            factory = registry.resolve("object", e.class_name, e.pos, _source_line(scene, e.pos))
+            factory = _resolve_named(registry, "object", e.class_name, e.pos, scene)
             obj = factory()
             obj.init(e.x, e.y, e.theta, e.radius, e.fg, e.bg, e.vision_class, ident, seed)
             seed += 1
@@ -171,44 +174,29 @@ def build_world(
     return world, seed
 
 
-def _accepts(control: object, robot: object) -> bool:
-    """Whether a control system (class or instance) is written for this robot's type.
-
-    A control system names one robot interface (``robot_kind``, None = any); a robot lists the
-    interfaces it implements (``robot_kinds``, default just its ``robot_kind``).
-    """
-    wanted = getattr(control, "robot_kind", None)
-    if wanted is None:
-        return True
-    have = getattr(robot, "robot_kinds", None) or (getattr(robot, "robot_kind", None),)
-    return wanted in have
+def _resolve_named(registry: Registry, kind: str, name: str, pos: SourcePos | None, scene: "Scene") -> Any:
+    """An object or robot class by name; a bare name two classes share is logged as a warning."""
+    note = resolve_object(registry, kind, name)
+    if note:
+        log.warning("%s", TbsimWarning(note, pos, _source_line(scene, pos)).format())
+    return registry.resolve(kind, name, pos, _source_line(scene, pos))
 
 
 def _make_controller(registry: Registry, robot: object, e: "RobotEntity", scene: "Scene") -> Any:
     """Resolve and create a robot line's control system, the way Java's class path found it.
 
-    TeamBots ran from a domain's directory, whose classes made up the default package, so a bare
-    name is first looked up as ``<directory of the .dsc>.<name>`` (``ForageAAAI97.forage``). If
-    the class found is for another robot type, a class of the same bare name that some domain
-    registered (``Walls.SchemaDemo``) and that fits the robot is used instead.
+    :func:`tbsim.kernel.names.resolve_control` has the rules (the .dsc's folder's domain first);
+    when it had to guess between classes that all fit, its note is logged as a warning at the line
+    (``--strict`` turns it into an error before the world is built).
     """
     name = e.control_class
-    bare = "." not in name
-    factory = None
-    if bare:
-        domain = Path(scene.path).parent.name
-        qualified = f"{domain}.{name}"
-        if domain.isidentifier() and qualified in registry.names("control"):
-            factory = registry.lookup("control", qualified)
-    if factory is None:
+    res = resolve_control(registry, name, robot, scene.path)
+    if res is None:
         factory = registry.resolve("control", name, e.control_pos, _source_line(scene, e.control_pos))
-    if bare and not _accepts(factory, robot):
-        for other in registry.names("control"):
-            if other.rsplit(".", 1)[-1] == name and "." in other:
-                candidate = registry.lookup("control", other)
-                if candidate is not None and _accepts(candidate, robot):
-                    factory = candidate
-                    break
+    else:
+        factory = res.factory
+        if res.note:
+            log.warning("%s", TbsimWarning(res.note, e.control_pos, _source_line(scene, e.control_pos)).format())
     controller = factory()
     _check_controller(controller, robot, e, scene)
     return controller
@@ -223,7 +211,7 @@ def _check_controller(controller: object, robot: object, e: "RobotEntity", scene
         )
     wanted = getattr(controller, "robot_kind", None)
     have = getattr(robot, "robot_kind", None)
-    if not _accepts(controller, robot):
+    if not accepts(controller, robot):
         raise TbsimError(
             f"class conflict for '{e.control_class}': it is a control system for {wanted} robots, "
             f"but {e.robot_class} is a {have} robot",
