@@ -1,0 +1,69 @@
+"""Java-vs-tbsim table for the scenes whose randomness is TeamBots' unseeded ``Math.random()``.
+
+    python3 bench/bench_randomness.py [--seeds 1-20] [--horizons 60000,300000]
+
+Plays the stock Forage and ForageAAAI97 files (tests/teams/data/{Forage,ForageAAAI97}/forage.dsc)
+for 300 s with tbsim seeds 1-20 and compares them with the committed Java runs
+(tests/teams/data/java_forage_runs.json, 25 per file) at each horizon: first pick-up time,
+pick-ups, runs with a pick-up within 2 s, deliveries per class. Prints the means, the test
+(Mann-Whitney U, or Fisher's exact test for the 2 s proportion) and its two-sided p-value;
+``*`` marks p < 0.01, the level tests/teams/test_teams3_randomness.py asserts.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+from tbsim import dsc  # noqa: E402
+from tbsim.forage.events import compare, summarise  # noqa: E402
+from tbsim.kernel import Kernel  # noqa: E402
+
+DATA = REPO / "tests" / "teams" / "data"
+DOMAINS = ("Forage", "ForageAAAI97")
+
+
+def tbsim_events(domain: str, seed: int, timeout_ms: int) -> list[dict]:
+    """The pick-up and put-down events of one exact-mode tbsim run of the stock file."""
+    scene = dsc.load(str(DATA / domain / "forage.dsc"))
+    result = Kernel(scene, seed=seed, timeout=timeout_ms, math="exact").run()
+    return result.trials[0].report["forage"]["events"]
+
+
+def seed_range(text: str) -> list[int]:
+    lo, _, hi = text.partition("-")
+    return list(range(int(lo), int(hi or lo) + 1))
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--seeds", default="1-20", help="tbsim seeds, e.g. 1-20")
+    ap.add_argument("--horizons", default="60000,300000", help="comma-separated horizons (ms)")
+    args = ap.parse_args()
+    seeds = seed_range(args.seeds)
+    horizons = [int(h) for h in args.horizons.split(",")]
+    java = json.loads((DATA / "java_forage_runs.json").read_text())
+    for domain in DOMAINS:
+        start = time.perf_counter()
+        runs = [tbsim_events(domain, s, max(horizons)) for s in seeds]
+        wall = time.perf_counter() - start
+        jruns = [r["events"] for r in java["runs"][domain]]
+        print(f"\n{domain}/forage.dsc: Java {len(jruns)} runs, tbsim seeds {args.seeds} ({wall:.1f} s)")
+        print(f"  {'horizon':>8} {'quantity':<26} {'Java':>9} {'tbsim':>9}  {'test':<15} {'p':>8}")
+        for h in horizons:
+            rows = compare([summarise(e, h) for e in jruns], [summarise(e, h) for e in runs])
+            for c in rows:
+                flag = " *" if c.result.p < 0.01 else ""
+                print(f"  {h // 1000:>6} s {c.name:<26} {c.mean_a:>9.2f} {c.mean_b:>9.2f}  "
+                      f"{c.test:<15} {c.result.p:>8.4f}{flag}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
