@@ -1,6 +1,6 @@
 """Java-vs-tbsim table for the scenes whose randomness is TeamBots' unseeded ``Math.random()``.
 
-    python3 bench/bench_randomness.py [--seeds 1-20] [--horizons 60000,300000]
+    python3 bench/bench_randomness.py [--seeds 1-20] [--horizons 60000,300000] [--soccer [--soccer-seeds 1-30]]
 
 Plays the stock Forage and ForageAAAI97 files (tests/teams/data/{Forage,ForageAAAI97}/forage.dsc)
 for 300 s with tbsim seeds 1-20 and compares them with the committed Java runs
@@ -8,12 +8,19 @@ for 300 s with tbsim seeds 1-20 and compares them with the committed Java runs
 pick-ups, runs with a pick-up within 2 s, deliveries per class. Prints the means, the test
 (Mann-Whitney U, or Fisher's exact test for the 2 s proportion) and its two-sided p-value;
 ``*`` marks p < 0.01, the level tests/teams/test_teams3_randomness.py asserts.
+
+``--soccer`` adds the three SoccerBots teams that call ``Math.random()`` (DaveHeteroG,
+DoogHeteroG, DoogHomoG): for each against SchemaDemo and BasicTeam, whole exact-mode games with
+tbsim seeds 1-30 against the 30 unseeded Java games of tests/teams/data/java_games_teams3.json,
+mean goals per side and Mann-Whitney U (the test suite does the same on the first 120 s, seeds
+1-10). This takes about 2-3 CPU seconds per game.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 import time
 from pathlib import Path
@@ -24,6 +31,7 @@ sys.path.insert(0, str(REPO))
 from tbsim import dsc  # noqa: E402
 from tbsim.forage.events import compare, summarise  # noqa: E402
 from tbsim.kernel import Kernel  # noqa: E402
+from tbsim.rank_tests import mann_whitney  # noqa: E402
 
 DATA = REPO / "tests" / "teams" / "data"
 DOMAINS = ("Forage", "ForageAAAI97")
@@ -36,6 +44,41 @@ def tbsim_events(domain: str, seed: int, timeout_ms: int) -> list[dict]:
     return result.trials[0].report["forage"]["events"]
 
 
+def soccer_scene(west: str, east: str):  # type: ignore[no-untyped-def]
+    """robocup.dsc with ``west`` on the AIKHomoG lines and ``east`` on the SchemaDemo lines."""
+    path = REPO / "descriptions" / "robocup.dsc"
+    text = path.read_text(encoding="latin-1")
+    text = re.sub(r"(SocSmallSim\s+)(AIKHomoG|SchemaDemo)\b",
+                  lambda m: m.group(1) + (west if m.group(2) == "AIKHomoG" else east), text)
+    return dsc.parse_text(text, str(path))
+
+
+def soccer_table(seeds: list[int]) -> None:
+    """Goals per side of whole games, Java's unseeded runs against tbsim's seeds."""
+    java = json.loads((DATA / "java_games_teams3.json").read_text())["unseeded"]
+    pairings = sorted({(g["west"], g["east"]) for g in java})
+    print(f"\nSoccerBots, whole games: Java 30 unseeded runs per pairing, tbsim seeds {seeds[0]}-{seeds[-1]}")
+    print(f"  {'pairing':<28} {'side':<5} {'Java':>6} {'tbsim':>6}  {'p (Mann-Whitney U)':>18}")
+    for west, east in pairings:
+        jscores = [g["score"] for g in java if (g["west"], g["east"]) == (west, east)]
+        start = time.perf_counter()
+        ours = []
+        for s in seeds:
+            kernel = Kernel(soccer_scene(west, east), seed=s, math="exact")
+            kernel.run()
+            report = kernel.world.ball.report()
+            ours.append((report["west"], report["east"]))
+        wall = time.perf_counter() - start
+        for side, label in ((0, "West"), (1, "East")):
+            a = [j[side] for j in jscores]
+            b = [o[side] for o in ours]
+            p = mann_whitney(a, b).p
+            flag = " *" if p < 0.01 else ""
+            print(f"  {west + ' v ' + east:<28} {label:<5} {sum(a) / len(a):>6.2f} {sum(b) / len(b):>6.2f}  "
+                  f"{p:>18.4f}{flag}")
+        print(f"  ({len(seeds)} tbsim games in {wall:.0f} s)")
+
+
 def seed_range(text: str) -> list[int]:
     lo, _, hi = text.partition("-")
     return list(range(int(lo), int(hi or lo) + 1))
@@ -45,6 +88,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--seeds", default="1-20", help="tbsim seeds, e.g. 1-20")
     ap.add_argument("--horizons", default="60000,300000", help="comma-separated horizons (ms)")
+    ap.add_argument("--soccer", action="store_true", help="also compare the three Math.random() soccer teams")
+    ap.add_argument("--soccer-seeds", default="1-30", help="tbsim seeds for --soccer")
     args = ap.parse_args()
     seeds = seed_range(args.seeds)
     horizons = [int(h) for h in args.horizons.split(",")]
@@ -62,6 +107,8 @@ def main() -> int:
                 flag = " *" if c.result.p < 0.01 else ""
                 print(f"  {h // 1000:>6} s {c.name:<26} {c.mean_a:>9.2f} {c.mean_b:>9.2f}  "
                       f"{c.test:<15} {c.result.p:>8.4f}{flag}")
+    if args.soccer:
+        soccer_table(seed_range(args.soccer_seeds))
     return 0
 
 
