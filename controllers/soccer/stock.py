@@ -14,6 +14,9 @@ from tbsim.controllers.soccer.brianteam import BrianTeam
 from tbsim.controllers.soccer.brispec import BriSpec
 from tbsim.controllers.soccer.commteam import CommTeam
 from tbsim.controllers.soccer.dteam import DTeam
+from tbsim.controllers.soccer.daveheterog import DaveHeteroG
+from tbsim.controllers.soccer.doogheterog import DoogHeteroG
+from tbsim.controllers.soccer.dooghomog import DoogHomoG
 from tbsim.controllers.soccer.gotoball import GoToBall
 from tbsim.controllers.soccer.junteamheterog import JunTeamHeteroG
 from tbsim.controllers.soccer.kechze import Kechze
@@ -35,6 +38,9 @@ STOCK_TEAMS = {
     "DTeam": DTeam,
     "MattiHetero": MattiHetero,
     "LoneForwardTeamHomoG": LoneForwardTeamHomoG,
+    "DaveHeteroG": DaveHeteroG,
+    "DoogHeteroG": DoogHeteroG,
+    "DoogHomoG": DoogHomoG,
 }
 
 #: Other names a stock scene uses for a team: TeamBots' own commdemo.dsc names its two teams

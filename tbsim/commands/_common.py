@@ -141,6 +141,13 @@ def make_kernel(args: argparse.Namespace, scene: Any = None) -> Any:
 
     if scene is None:
         scene = load_scene(args)
+    if getattr(args, "strict", False):
+        from tbsim.kernel.names import scene_name_warnings
+        from tbsim.plugins import build_registry, make_plugin_manager
+
+        registry = build_registry(make_plugin_manager(), paths=args.path)
+        for w in scene_name_warnings(scene, registry):  # the loader only logs these
+            raise TbsimError(w.message, w.pos, w.source_line)
     return api.make_kernel(
         scene,
         seed=args.seed,

@@ -10,20 +10,23 @@ check the world (soccer finds its ball there) before objects bind and take their
 
 from __future__ import annotations
 
+import logging
 import traceback
 from collections.abc import Mapping
-from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from tbsim.dsc.model import MAX_ENTITIES, entity_seeds
-from tbsim.errors import SourcePos, TbsimError, raise_all
+from tbsim.errors import SourcePos, TbsimError, TbsimWarning, raise_all
 from tbsim.kernel.context import RunContext
 from tbsim.kernel.control import ControlSystem
+from tbsim.kernel.names import accepts, resolve_control, resolve_object
 from tbsim.kernel.world import TBDictionary, World
 from tbsim.plugins.registry import Registry
 
 if TYPE_CHECKING:
     from tbsim.dsc.model import RobotEntity, Scene
+
+log = logging.getLogger(__name__)
 
 
 class ControllerError(TbsimError):
@@ -107,7 +110,7 @@ def build_world(
     for ident, e in enumerate(scene.entities):
         seed, control_seed = seeds[ident]
         if isinstance(e, RobotEntity):
-            factory = registry.resolve("robot", e.robot_class, e.pos)  # checked above
+            factory = _resolve_named(registry, "robot", e.robot_class, e.pos, scene)  # checked above
             robot = factory()
             robot.init(e.x, e.y, e.theta, 0.0, e.fg, e.bg, e.vision_class, ident, seed)
             robot.dictionary = world.dictionary
@@ -126,7 +129,7 @@ def build_world(
             world.controllers.append(controller)
             robot_lines.append((controller, e))
         elif isinstance(e, LinearObjectEntity):
-            factory = registry.resolve("object", e.class_name, e.pos)  # checked above
+            factory = _resolve_named(registry, "object", e.class_name, e.pos, scene)  # checked above
             obj = factory()
             if not hasattr(obj, "init_linear"):
                 raise TbsimError(
@@ -138,7 +141,7 @@ def build_world(
             obj.init_linear(e.x1, e.y1, e.x2, e.y2, e.radius, e.fg, e.bg, e.vision_class, ident, seed)
             world.objects.append(obj)
         elif isinstance(e, ObjectEntity):
-            factory = registry.resolve("object", e.class_name, e.pos)  # checked above
+            factory = _resolve_named(registry, "object", e.class_name, e.pos, scene)  # checked above
             obj = factory()
             obj.init(e.x, e.y, e.theta, e.radius, e.fg, e.bg, e.vision_class, ident, seed)
             world.objects.append(obj)
@@ -166,17 +169,12 @@ def build_world(
     return world, next_seed
 
 
-def _accepts(control: object, robot: object) -> bool:
-    """Whether a control system (class or instance) is written for this robot's type.
-
-    A control system names one robot interface (``robot_kind``, None = any); a robot lists the
-    interfaces it implements (``robot_kinds``, default just its ``robot_kind``).
-    """
-    wanted = getattr(control, "robot_kind", None)
-    if wanted is None:
-        return True
-    have = getattr(robot, "robot_kinds", None) or (getattr(robot, "robot_kind", None),)
-    return wanted in have
+def _resolve_named(registry: Registry, kind: str, name: str, pos: SourcePos | None, scene: "Scene") -> Any:
+    """An object or robot class by name; a bare name two classes share is logged as a warning."""
+    note = resolve_object(registry, kind, name)
+    if note:
+        log.warning("%s", TbsimWarning(note, pos, _source_line(scene, pos)).format())
+    return registry.resolve(kind, name, pos)
 
 
 def _make_controller(registry: Registry, robot: object, e: "RobotEntity", scene: "Scene") -> Any:
@@ -187,33 +185,21 @@ def _make_controller(registry: Registry, robot: object, e: "RobotEntity", scene:
     return controller
 
 
-def _control_factory(registry: Registry, robot: object, e: "RobotEntity", scene: "Scene") -> Any:
+def _control_factory(registry: Registry, robot: object, e: "RobotEntity", scene: "Scene",
+                     warn: bool = True) -> Any:
     """Find a robot line's control-system factory, the way Java's class path found the class.
 
-    TeamBots ran from a domain's directory, whose classes made up the default package, so a bare
-    name is first looked up as ``<directory of the .dsc>.<name>`` (``ForageAAAI97.forage``). If
-    the class found is for another robot type, a class of the same bare name that some domain
-    registered (``Walls.SchemaDemo``) and that fits the robot is used instead. ``robot`` may be
-    the robot or its class.
+    :func:`tbsim.kernel.names.resolve_control` has the rules (the .dsc's folder's domain first);
+    when it had to guess between classes that all fit, its note is logged as a warning at the line
+    (``--strict`` turns it into an error before the world is built). ``robot`` may be the robot or
+    its class.
     """
-    name = e.control_class
-    bare = "." not in name
-    factory = None
-    if bare:
-        domain = Path(scene.path).parent.name
-        qualified = f"{domain}.{name}"
-        if domain.isidentifier() and qualified in registry.names("control"):
-            factory = registry.lookup("control", qualified)
-    if factory is None:
-        factory = registry.resolve("control", name, e.control_pos)
-    if bare and not _accepts(_class_of(factory), robot):
-        for other in registry.names("control"):
-            if other.rsplit(".", 1)[-1] == name and "." in other:
-                candidate = registry.lookup("control", other)
-                if candidate is not None and _accepts(_class_of(candidate), robot):
-                    factory = candidate
-                    break
-    return factory
+    res = resolve_control(registry, e.control_class, robot, scene.path)
+    if res is None:
+        return registry.resolve("control", e.control_class, e.control_pos)
+    if res.note and warn:
+        log.warning("%s", TbsimWarning(res.note, e.control_pos, _source_line(scene, e.control_pos)).format())
+    return res.factory
 
 
 def _class_of(factory: Any) -> Any:
@@ -241,7 +227,7 @@ def unresolved_classes(scene: "Scene", registry: Registry) -> list[TbsimError]:
                 except TbsimError as exc:
                     errors.append(exc)
                 if robot is not None:
-                    control = _class_of(_control_factory(registry, robot, e, scene))
+                    control = _class_of(_control_factory(registry, robot, e, scene, warn=False))
                     if isinstance(control, type):
                         _check_controller_class(control, robot, e, scene)
                 else:
@@ -286,7 +272,7 @@ def _check_controller_class(control: type, robot: object, e: "RobotEntity", scen
     """A control-system class must be a ControlSystem written for this robot's type."""
     if not issubclass(control, ControlSystem):
         raise _not_a_control_system(e, scene)
-    if not _accepts(control, robot):
+    if not accepts(control, robot):
         wanted = getattr(control, "robot_kind", None)
         have = getattr(robot, "robot_kind", None)
         raise TbsimError(
