@@ -7,13 +7,16 @@ after loading the scene; tbsim's :func:`tbsim.randomness.use_one_stream` gives e
 that one stream, in the same call order. Exact math then has to reproduce every goal time.
 
 Games: for each team T, T vs SchemaDemo and BasicTeam vs T, seeds 1-5 (S = seed), plus six games
-of the three teams against each other and themselves (both sides, all three as West and East).
-About 2-3 s each in exact mode.
+of the three teams against each other and themselves (DaveHeteroG-DoogHeteroG,
+DoogHeteroG-DoogHomoG, DoogHomoG-DaveHeteroG, then each team against itself; seeds 1-6): 36
+games. By default only the seed-1 games run (T vs SchemaDemo and BasicTeam vs T for each T, and
+DaveHeteroG vs DoogHeteroG: seven); TBSIM_ALL_TEAMS3_GAMES=1 runs all 36.
 """
 
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import pytest
@@ -24,14 +27,22 @@ from tbsim.randomness import use_one_stream
 
 DATA = json.loads((Path(__file__).parent / "data" / "java_games_teams3.json").read_text())
 GAMES = DATA["seeded"]
+ALL = os.environ.get("TBSIM_ALL_TEAMS3_GAMES", "") not in ("", "0")
 
 
 def _id(g: dict) -> str:
     return f"{g['west']}-vs-{g['east']}-seed{g['seed']}"
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("game", GAMES, ids=[_id(g) for g in GAMES])
+def _params():
+    for g in GAMES:
+        marks = [pytest.mark.slow]
+        if g["seed"] != 1 and not ALL:
+            marks.append(pytest.mark.skip(reason="seeds 2-6 need TBSIM_ALL_TEAMS3_GAMES=1"))
+        yield pytest.param(g, id=_id(g), marks=marks)
+
+
+@pytest.mark.parametrize("game", list(_params()))
 def test_game_with_javas_random_numbers_matches_java(game):
     kernel = Kernel(stock_scene(game["west"], game["east"]), math="exact", seed=game["seed"])
     use_one_stream(kernel.context, game["math_seed"])
