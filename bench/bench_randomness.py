@@ -1,6 +1,7 @@
 """Java-vs-tbsim table for the scenes whose randomness is TeamBots' unseeded ``Math.random()``.
 
     python3 bench/bench_randomness.py [--seeds 1-20] [--horizons 60000,300000] [--soccer [--soccer-seeds 1-30]]
+    python3 bench/bench_randomness.py --soccer-only [--soccer-seeds 1-30]
 
 Plays the stock Forage and ForageAAAI97 files (tests/teams/data/{Forage,ForageAAAI97}/forage.dsc)
 for 300 s with tbsim seeds 1-20 and compares them with the committed Java runs
@@ -13,7 +14,7 @@ pick-ups, runs with a pick-up within 2 s, deliveries per class. Prints the means
 DoogHeteroG, DoogHomoG): for each against SchemaDemo and BasicTeam, whole exact-mode games with
 tbsim seeds 1-30 against the 30 unseeded Java games of tests/teams/data/java_games_teams3.json,
 mean goals per side and Mann-Whitney U (the test suite does the same on the first 120 s, seeds
-1-10). This takes about 2-3 CPU seconds per game.
+1-10). This takes about 2-3 CPU seconds per game. ``--soccer-only`` prints just that table.
 """
 
 from __future__ import annotations
@@ -90,7 +91,11 @@ def main() -> int:
     ap.add_argument("--horizons", default="60000,300000", help="comma-separated horizons (ms)")
     ap.add_argument("--soccer", action="store_true", help="also compare the three Math.random() soccer teams")
     ap.add_argument("--soccer-seeds", default="1-30", help="tbsim seeds for --soccer")
+    ap.add_argument("--soccer-only", action="store_true", help="only the soccer table (no forage runs)")
     args = ap.parse_args()
+    if args.soccer_only:
+        soccer_table(seed_range(args.soccer_seeds))
+        return 0
     seeds = seed_range(args.seeds)
     horizons = [int(h) for h in args.horizons.split(",")]
     java = json.loads((DATA / "java_forage_runs.json").read_text())
