@@ -26,7 +26,9 @@ from tbsim.controllers.clay.node import (
     VectorNode,
 )
 from tbsim.controllers.clay.soccer import (
+    b_And_bb,
     b_BehindBall_r,
+    b_Shorter_vv,
     b_CanKick_r,
     v_Ball_r,
     v_OurGoal_r,
@@ -44,7 +46,9 @@ __all__ = [
     "Node",
     "VectorArrayNode",
     "VectorNode",
+    "b_And_bb",
     "b_BehindBall_r",
+    "b_Shorter_vv",
     "b_CanKick_r",
     "i_Merge_ba",
     "v_Average_vv",

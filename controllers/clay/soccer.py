@@ -6,10 +6,11 @@ vectors, except ``get_opponents``, which hands out the robot's cached list itsel
 is the robot's bound sensor method itself (an instance slot that shadows the class method), so an
 evaluation costs exactly the sensor call and no extra Python frame.
 
-``v_SweetSpot_r`` and ``b_BehindBall_r`` lived next to the teams in TeamBots (stock-teams §6.2).
-Their caches advance whenever ``t != -1`` (initially 0, so they too are stale at ``t = 0``), and
-the sweet spot returns **its stored vector itself**, which ``v_LinearAttraction_v`` then rescales
-in place; that aliasing is part of the behaviour.
+``v_SweetSpot_r``, ``b_BehindBall_r``, ``b_And_bb`` and ``b_Shorter_vv`` lived next to the teams in
+TeamBots (stock-teams §6.2). Their caches start at 0 and refresh when ``t`` is later or −1, so they
+too are stale at ``t = 0`` (and return their initial value: (1, 0), or false). The sweet spot
+returns **its stored vector itself**, which ``v_LinearAttraction_v`` then rescales in place; that
+aliasing is part of the behaviour.
 """
 
 from __future__ import annotations
@@ -154,8 +155,52 @@ class b_BehindBall_r(BooleanNode):
         return self.val
 
 
+class b_And_bb(BooleanNode):
+    """Both embedded booleans hold; both are evaluated every fresh time (no short circuit)."""
+
+    __slots__ = ("a", "b", "lasttime", "val")
+
+    def __init__(self, a: BooleanNode, b: BooleanNode) -> None:
+        self.a = a
+        self.b = b
+        self.lasttime = 0
+        self.val = False
+
+    def value(self, t: int) -> bool:
+        if t > self.lasttime or t == -1:
+            if t != -1:
+                self.lasttime = t
+            first = self.a.value(t)
+            second = self.b.value(t)
+            self.val = first and second
+        return self.val
+
+
+class b_Shorter_vv(BooleanNode):
+    """The first embedded vector is strictly shorter than the second (by |r|)."""
+
+    __slots__ = ("a", "b", "lasttime", "val")
+
+    def __init__(self, a: VectorNode, b: VectorNode) -> None:
+        self.a = a
+        self.b = b
+        self.lasttime = 0
+        self.val = False
+
+    def value(self, t: int) -> bool:
+        if t > self.lasttime or t == -1:
+            if t > 0:
+                self.lasttime = t
+            first = self.a.value(t)
+            second = self.b.value(t)
+            self.val = abs(first.r) < abs(second.r)
+        return self.val
+
+
 __all__ = [
+    "b_And_bb",
     "b_BehindBall_r",
+    "b_Shorter_vv",
     "b_CanKick_r",
     "v_Ball_r",
     "v_OurGoal_r",
