@@ -13,6 +13,11 @@ from tbsim.controllers.soccer.basicteam import BasicTeam
 from tbsim.controllers.soccer.gotoball import GoToBall
 from tbsim.controllers.soccer.kechze import Kechze
 from tbsim.controllers.soccer.schemademo import SchemaDemo
+from tbsim.controllers.soccer.cdteamhetero import CDTeamHetero
+from tbsim.controllers.soccer.femmebotsheterog import FemmeBotsHeteroG
+from tbsim.controllers.soccer.permhomog import PermHomoG
+from tbsim.controllers.soccer.schemanewhetero import SchemaNewHetero
+from tbsim.controllers.soccer.sibheterog import SibHeteroG
 
 #: .dsc name → control-system class, in the spec's priority order.
 STOCK_TEAMS = {
@@ -21,6 +26,12 @@ STOCK_TEAMS = {
     "SchemaDemo": SchemaDemo,
     "AIKHomoG": AIKHomoG,
     "Kechze": Kechze,
+    # issue 15, part 4
+    "CDTeamHetero": CDTeamHetero,
+    "FemmeBotsHeteroG": FemmeBotsHeteroG,
+    "PermHomoG": PermHomoG,
+    "SchemaNewHetero": SchemaNewHetero,
+    "SibHeteroG": SibHeteroG,
 }
 
 
