@@ -134,3 +134,20 @@ def test_schemanewhetero_display_text_follows_the_original_chain():
     assert texts == ["move to backfield"] * 4 + ["get behind ball"] + ["block opponent"] * 2 + [
         "move to backfield"
     ]
+
+
+def test_permhomog_with_a_sixth_player_fails_clearly_where_java_crashes():
+    # TeamBots' PermHomoG indexes a 5-slot array with every teammate: a sixth robot overflows it
+    from gamekit import ROBOCUP_DSC
+    from tbsim import dsc
+    from tbsim.kernel import Kernel
+    from tbsim.kernel.loader import ControllerError
+
+    lines = ROBOCUP_DSC.read_text(encoding="latin-1").replace("AIKHomoG", "PermHomoG").splitlines()
+    first = next(i for i, line in enumerate(lines) if line.startswith("robot") and "PermHomoG" in line)
+    lines[first:first] = lines[first : first + 3]  # the goalie's entry (three lines) twice
+    scene = dsc.parse_text("\n".join(lines) + "\n", str(ROBOCUP_DSC))
+    kernel = Kernel(scene, math="fast", seed=1)
+    kernel.start_trial()
+    with pytest.raises(ControllerError, match="PermHomoG needs exactly 4 teammates in sight, sees 5"):
+        kernel.run_trial(max_steps=3)
