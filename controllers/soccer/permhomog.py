@@ -54,30 +54,38 @@ def permutation_table() -> list[tuple[int, ...]]:
 
 
 PERMUTATIONS = permutation_table()
-_PERM = np.array(PERMUTATIONS, dtype=np.intp)
-_ROBOT_INDEX = np.arange(TEAM_SIZE)[None, :]
+#: (5, 120): for robot i and row k, the flat index ``i·5 + post`` into the distance matrix.
+_TERM_INDEX = np.ascontiguousarray(
+    (np.arange(TEAM_SIZE)[None, :] * TEAM_SIZE + np.array(PERMUTATIONS, dtype=np.intp)).T
+)
 
 
 def best_assignment(team: list[Vec2], posts: list[Vec2]) -> int:
     """Index of the first table row with the least summed robot-to-post distance.
 
-    A distance is ``Vec2(a).sub(b).r``: ``sqrt(dx·dx + dy·dy)``. A row whose total is not below
-    9999 (or is NaN) never wins; if none wins, row 0.
+    A distance is ``Vec2(a).sub(b).r``: ``sqrt(dx·dx + dy·dy)``; a row's total adds robot 0's
+    distance first. A row whose total is not below 9999 (or is NaN) never wins; if none wins,
+    row 0.
     """
-    tx = np.array([v.x for v in team])
-    ty = np.array([v.y for v in team])
-    px = np.array([v.x for v in posts])
-    py = np.array([v.y for v in posts])
-    dx = tx[:, None] - px[None, :]
-    dy = ty[:, None] - py[None, :]
-    dist = np.sqrt(dx * dx + dy * dy)
-    terms = dist[_ROBOT_INDEX, _PERM]
-    total = terms[:, 0] + terms[:, 1]
-    for i in range(2, TEAM_SIZE):
-        total = total + terms[:, i]
-    eligible = np.where(total < _NO_ROW, total, np.inf)
-    best = int(np.argmin(eligible))
-    return best if eligible[best] < _NO_ROW else 0
+    t = np.array([(v.x, v.y) for v in team])
+    p = np.array([(v.x, v.y) for v in posts])
+    d = t[:, None, :] - p[None, :, :]
+    d *= d
+    terms = np.sqrt(d[:, :, 0] + d[:, :, 1]).ravel()[_TERM_INDEX]
+    total = terms[0] + terms[1]
+    total += terms[2]
+    total += terms[3]
+    total += terms[4]
+    best = int(total.argmin())
+    if total[best] < _NO_ROW:  # false for NaN: then scan as the original does
+        return best
+    best = 0
+    least = _NO_ROW
+    for row, value in enumerate(total.tolist()):
+        if value < least:
+            best = row
+            least = value
+    return best
 
 
 def _half_of_sum(a: Vec2, b: Vec2) -> Vec2:
