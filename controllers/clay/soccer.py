@@ -6,9 +6,9 @@ vectors, except ``get_opponents``, which hands out the robot's cached list itsel
 is the robot's bound sensor method itself (an instance slot that shadows the class method), so an
 evaluation costs exactly the sensor call and no extra Python frame.
 
-``v_SweetSpot_r``, ``b_BehindBall_r``, ``b_And_bb`` and ``b_Shorter_vv`` lived next to the teams in
-TeamBots (stock-teams §6.2). Their caches start at 0 and refresh when ``t`` is later or −1, so they
-too are stale at ``t = 0`` (and return their initial value: (1, 0), or false). The sweet spot
+``v_SweetSpot_r``, ``b_BehindBall_r``, ``b_And_bb`` and ``b_Shorter_vv`` lived next to the teams
+in TeamBots (stock-teams §6.2). Their caches start at 0 and refresh when ``t`` is later or −1, so
+they too are stale at ``t = 0`` (and return their initial value: (1, 0), or false). The sweet spot
 returns **its stored vector itself**, which ``v_LinearAttraction_v`` then rescales in place; that
 aliasing is part of the behaviour.
 """

@@ -104,7 +104,7 @@ class FemmeBotsHeteroG(ControlSystem):
 
     # -- shared moves ------------------------------------------------------------------------
     def _aim_off_goal(self) -> Vec2:
-        """Their goal, a radius × ``change`` to the side; alternates ``change`` 0 → 1 → −1 → 1."""
+        """Their goal, ``change`` radii to the side; ``change`` then goes 0 → 1 → −1 → 1."""
         g = self.their_goal
         aim = Vec2(g.x, g.y + (RADIUS * self.change))
         self.change = 1 if self.change == 0 else self.change * (-1)

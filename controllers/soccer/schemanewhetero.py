@@ -61,7 +61,7 @@ def _weighted_sum(*terms: tuple[object, float]) -> v_StaticWeightedSum_va:
 
 
 def display_text(state: int) -> str:
-    """The robot-state text for a state number; the original's if/else chain only tells 4–6 apart."""
+    """The robot-state text of a state; the original's if/else chain tells only 4–6 apart."""
     if state == 4:
         return "get behind ball"
     if state in (5, 6):

@@ -10,6 +10,8 @@ import math
 import pytest
 
 from fakerobot import FakeWorld
+from gamekit import ROBOCUP_DSC
+from tbsim import dsc
 from tbsim.controllers.soccer.cdteamhetero import CDTeamHetero
 from tbsim.controllers.soccer.femmebotsheterog import FemmeBotsHeteroG, closest_to
 from tbsim.controllers.soccer.permhomog import PERMUTATIONS, PermHomoG, best_assignment
@@ -17,7 +19,9 @@ from tbsim.controllers.soccer.schemanewhetero import display_text
 from tbsim.controllers.soccer.sibheterog import SibHeteroG
 from tbsim.geometry.units import clip_rad
 from tbsim.geometry.vec2 import Vec2
+from tbsim.kernel import Kernel
 from tbsim.kernel.control import OK
+from tbsim.kernel.loader import ControllerError
 
 #: Rows of PermHomoG.java's ``permutation`` table, by index.
 JAVA_TABLE_ROWS = {
@@ -138,16 +142,14 @@ def test_schemanewhetero_display_text_follows_the_original_chain():
 
 def test_permhomog_with_a_sixth_player_fails_clearly_where_java_crashes():
     # TeamBots' PermHomoG indexes a 5-slot array with every teammate: a sixth robot overflows it
-    from gamekit import ROBOCUP_DSC
-    from tbsim import dsc
-    from tbsim.kernel import Kernel
-    from tbsim.kernel.loader import ControllerError
-
-    lines = ROBOCUP_DSC.read_text(encoding="latin-1").replace("AIKHomoG", "PermHomoG").splitlines()
-    first = next(i for i, line in enumerate(lines) if line.startswith("robot") and "PermHomoG" in line)
+    text = ROBOCUP_DSC.read_text(encoding="latin-1").replace("AIKHomoG", "PermHomoG")
+    lines = text.splitlines()
+    first = next(i for i, line in enumerate(lines) if line.startswith("robot ") and "Perm" in line)
     lines[first:first] = lines[first : first + 3]  # the goalie's entry (three lines) twice
     scene = dsc.parse_text("\n".join(lines) + "\n", str(ROBOCUP_DSC))
     kernel = Kernel(scene, math="fast", seed=1)
     kernel.start_trial()
-    with pytest.raises(ControllerError, match="PermHomoG needs exactly 4 teammates in sight, sees 5"):
+    with pytest.raises(
+        ControllerError, match="PermHomoG needs exactly 4 teammates in sight, sees 5"
+    ):
         kernel.run_trial(max_steps=3)
