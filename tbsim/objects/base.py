@@ -15,6 +15,7 @@ from __future__ import annotations
 from math import sqrt
 from typing import TYPE_CHECKING
 
+from tbsim.geometry.polygon2 import disc_hits_polygon
 from tbsim.geometry.vec2 import Vec2
 
 if TYPE_CHECKING:
@@ -109,6 +110,16 @@ class SimulatedObject:
     def quit(self) -> None:
         """Clean up (not called by the headless kernel, as in TeamBots)."""
 
+    def check_collision_circle(self, cx: float, cy: float, radius: float) -> bool:
+        """TeamBots' ``checkCollision(Circle2)`` (used by Cye robots and balls): none by default,
+        as for TeamBots' attractors, terrain and lines."""
+        return False
+
+    def check_collision_polygon(self, verts: list[list[float]]) -> bool:
+        """TeamBots' ``checkCollision(Polygon2)`` against mutable ``[x, y]`` vertices (see
+        :mod:`tbsim.geometry.polygon2`); none by default."""
+        return False
+
     def draw(self, canvas: "Canvas") -> None:
         """Draw this object (world coordinates)."""
 
@@ -140,6 +151,14 @@ class CircularBody:
         d = sqrt(dx * dx + dy * dy)
         r = self.radius  # type: ignore[attr-defined]
         return 0.0 if d < r else d - r
+
+    def check_collision_circle(self, cx: float, cy: float, radius: float) -> bool:
+        """Closest point within ``radius`` (``≤``) of the circle's centre."""
+        return self.closest_dist(cx, cy) <= radius
+
+    def check_collision_polygon(self, verts: list[list[float]]) -> bool:
+        """The disc-against-polygon test, mutating ``verts`` as TeamBots does."""
+        return disc_hits_polygon(verts, self.x, self.y, self.radius)  # type: ignore[attr-defined]
 
 
 class CentreBody:

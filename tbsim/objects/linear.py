@@ -26,6 +26,7 @@ import math
 from math import copysign, sqrt
 
 from tbsim import jmath as jm
+from tbsim.geometry.polygon2 import edge_crosses
 from tbsim.geometry.units import PI
 from tbsim.geometry.vec2 import Vec2
 from tbsim.objects.base import SimulatedObject
@@ -200,6 +201,49 @@ class LinearObstacleSim(LineGeometry, SimulatedObject):
     get_center = LineGeometry.line_vector
     center_dist = LineGeometry.line_dist
 
+    def check_collision_circle(self, cx: float, cy: float, radius: float) -> bool:
+        """Closest point within ``radius`` (``≤``) of the circle's centre."""
+        return self.closest_dist(cx, cy) <= radius
+
+    def check_collision_polygon(self, verts: list[list[float]]) -> bool:
+        """Whether a polygon edge crosses the centre line or either side line, each made
+        longer by ``radius`` at both ends (the sides ``radius`` off the centre line)."""
+        r = self.radius
+        sx, sy, ex, ey = self.sx, self.sy, self.ex, self.ey
+        t = Vec2(ex - sx, ey - sy).t
+        ct = jm.cos(t)
+        st = jm.sin(t)
+        snx = sx - ct * r
+        sny = sy - st * r
+        enx = ex + ct * r
+        eny = ey + st * r
+        t1 = t + (PI / 2)
+        t2 = t - (PI / 2)
+        c1 = jm.cos(t1)
+        s1_ = jm.sin(t1)
+        c2 = jm.cos(t2)
+        s2_ = jm.sin(t2)
+        s1x = snx - c1 * r
+        s1y = sny - s1_ * r
+        s2x = snx - c2 * r
+        s2y = sny - s2_ * r
+        e1x = enx - c1 * r
+        e1y = eny - s1_ * r
+        e2x = enx - c2 * r
+        e2y = eny - s2_ * r
+        lines = ((s1x, s1y, e1x - s1x, e1y - s1y), (s2x, s2y, e2x - s2x, e2y - s2y),
+                 (snx, sny, enx - snx, eny - sny))
+        n = len(verts)
+        for i in range(n):
+            ax, ay = verts[i]
+            bx, by = verts[(i + 1) % n]
+            v2x = bx - ax
+            v2y = by - ay
+            for cx, cy, v1x, v1y in lines:
+                if edge_crosses(cx, cy, v1x, v1y, ax, ay, v2x, v2y):
+                    return True
+        return False
+
     def draw(self, canvas) -> None:  # type: ignore[no-untyped-def]
         canvas.polygon(self.outline(), self.fg, self.bg)
 
@@ -217,6 +261,12 @@ class LineSim(LinearObstacleSim):
         """As written in the original: true whenever m·x + b ≤ y + r or m·x + b ≥ y − r [quirk]."""
         y = self.m * v.x + self.b
         return y <= v.y + self.radius or y >= v.y - self.radius
+
+    def check_collision_circle(self, cx: float, cy: float, radius: float) -> bool:
+        return False  # as TeamBots' LineSim
+
+    def check_collision_polygon(self, verts: list[list[float]]) -> bool:
+        return False  # as TeamBots' LineSim
 
     def get_start(self) -> Vec2:
         return Vec2(self.sx, self.sy)

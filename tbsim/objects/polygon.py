@@ -5,10 +5,12 @@ Vertices: (±h, ±h) with h = |sqrt(r·r + r·r)·cos(π/4)| (sin for y), in the
 moved to (x, y).
 
 Closest point from P: start with the vector to the **centre**, then for each edge in order take
-its nearest point (projection clamped to the edge) if it is at least as close (``≤``). So from
+its nearest point (projection clamped to the edge; an end is computed as ``a + 0`` or
+``(b − a) + a``, as the original does) if it is at least as close (``≤``). So from
 inside, near the centre, the centre itself wins (length 0 exactly at the centre), and the vector
-is never shortened by a radius. Vision sees the centre. The original's ``checkCollision``
-(which mutates the vertices) serves only Cye robots and is not provided.
+is never shortened by a radius. Vision sees the centre. The collision tests of Cye robots and
+balls (``checkCollision``) are provided; the circle test mutates the vertices as the original's
+does, and the edges are rebuilt from them.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ from __future__ import annotations
 from math import sqrt
 
 from tbsim import jmath as jm
+from tbsim.geometry.polygon2 import disc_hits_polygon, polygons_cross
 from tbsim.geometry.units import PI, PI2
 from tbsim.geometry.vec2 import Vec2
 from tbsim.objects.base import SimulatedObject
@@ -41,7 +44,10 @@ class PolygonObstacleSim(SimulatedObject):
             v.sett(t)
             v.add(Vec2(x, y))
             verts.append((v.x, v.y))
-        self.vertices = tuple(verts)
+        self._set_vertices(verts)
+
+    def _set_vertices(self, verts: list[tuple[float, float]]) -> None:
+        self.vertices = tuple((x, y) for x, y in verts)
         # edges as (v1x, v1y, v2x, v2y, ex, ey, e·e)
         edges = []
         for i in range(4):
@@ -73,8 +79,9 @@ class PolygonObstacleSim(SimulatedObject):
             s = (ex * (fx - ax) + ey * (fy - ay)) / ee
             if s <= 0:
                 px, py = ax, ay
-            elif s >= 1:
-                px, py = bx, by
+            elif s >= 1:  # (b − a) + a, which need not be b exactly
+                px = ex + ax
+                py = ey + ay
             else:
                 px = ax + s * ex
                 py = ay + s * ey
@@ -94,6 +101,18 @@ class PolygonObstacleSim(SimulatedObject):
 
     def closest_dist(self, fx: float, fy: float) -> float:
         return self._closest(fx, fy)[2]
+
+    def check_collision_circle(self, cx: float, cy: float, radius: float) -> bool:
+        """The disc-against-polygon test on this body's own vertices, which it mutates."""
+        body = [list(v) for v in self.vertices]
+        hit = disc_hits_polygon(body, cx, cy, radius)
+        if [tuple(v) for v in body] != list(self.vertices):
+            self._set_vertices([tuple(v) for v in body])  # type: ignore[misc]
+        return hit
+
+    def check_collision_polygon(self, verts: list[list[float]]) -> bool:
+        """Whether an edge of ``verts`` crosses this body."""
+        return polygons_cross([list(v) for v in self.vertices], verts)
 
     def draw(self, canvas) -> None:  # type: ignore[no-untyped-def]
         canvas.polygon(self.vertices, self.fg, self.bg)
