@@ -34,8 +34,10 @@ AUTOLOAD_ENV = "TBSIM_DISABLE_PLUGIN_AUTOLOAD"
 BUILTIN_PLUGINS = (
     "tbsim.soccer.builtins",
     "tbsim.forage.builtins",
+    "tbsim.cye.builtins",
     "tbsim.controllers.soccer.stock",
     "tbsim.controllers.forage.stock",
+    "tbsim.controllers.cye.stock",
     "tbsim.controllers.learning.plugin",
 )
 

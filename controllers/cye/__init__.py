@@ -1,0 +1,1 @@
+"""The control systems of TeamBots' Cye domains: ``Cye.ControlCye`` and ``CyeSoccer.GoToBall``."""

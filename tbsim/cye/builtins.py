@@ -1,0 +1,50 @@
+"""Built-in plugin: the Cye robot, the CyeSoccer balls and the bare Cye control-system base class,
+and the text lines of their report.
+
+Registered under their fully qualified Java names with the bare class names as aliases; the balls
+are default-package classes of the CyeSoccer domain, so their bare names are their Java names.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from tbsim.cye.ball import CyeBallNoiseSim, CyeBallSim
+from tbsim.cye.control import IdleCye
+from tbsim.cye.robot import SimpleCyeSim
+from tbsim.plugins import hookimpl
+
+ROBOTS = (SimpleCyeSim,)
+OBJECTS = (CyeBallSim, CyeBallNoiseSim)
+CONTROL_BASE = "EDU.cmu.cs.coral.abstractrobot.ControlSystemCye"
+
+
+def _short(name: str) -> str:
+    return name.rsplit(".", 1)[-1]
+
+
+@hookimpl
+def tbsim_register(register):  # type: ignore[no-untyped-def]
+    for cls in ROBOTS:
+        register("robot", cls.java_name, cls, aliases=(_short(cls.java_name),))
+    for cls in OBJECTS:
+        register("object", cls.java_name, cls)
+    register("control", CONTROL_BASE, IdleCye, aliases=(_short(CONTROL_BASE),))
+
+
+@hookimpl
+def tbsim_report_lines(report: dict[str, Any]) -> list[str] | None:
+    """One line per Cye robot (where it ended, refused moves) and per Cye ball (where it ended,
+    pushes, shot-clock resets)."""
+    lines = []
+    for r in report.get("cye_robots", ()):
+        lines.append(
+            f"Cye {r['id']}: at ({r['x']:.3f}, {r['y']:.3f}) heading {r['heading']:.3f} rad, "
+            f"{r['blocked_steps']} moves refused"
+        )
+    for b in report.get("cye_balls", ()):
+        lines.append(
+            f"ball {b['id']}: at ({b['x']:.3f}, {b['y']:.3f}), pushed {b['pushes']} times, "
+            f"{b['shot_clock_resets']} shot-clock resets"
+        )
+    return lines or None
