@@ -2,18 +2,23 @@
 
 TeamBots rebuilds both polygons from a centre and the two headings before every collision test
 (``updatePolys``) and tests them against obstacles and the ball. Other objects' tests mutate the
-vertices (see :mod:`tbsim.geometry.polygon2`), so :class:`CyeBody` keeps them as mutable lists, and its
-own circle test mutates them the way the original's ``checkCollision(Circle2)`` does.
+vertices (see :mod:`tbsim.geometry.polygon2`), so :class:`CyeBody` keeps them as mutable lists,
+and its own circle test mutates them the way the original's ``checkCollision(Circle2)`` does.
 """
 
 from __future__ import annotations
 
 from math import sqrt
 
-from tbsim.geometry.polygon2 import Vertices, disc_hits_polygon, point_within, segment_crosses
+from tbsim.geometry.polygon2 import (
+    Vertices,
+    disc_hits_polygon,
+    java_div,
+    point_within,
+    segment_crosses,
+)
 from tbsim.geometry.units import PI2
 from tbsim.geometry.vec2 import Vec2
-from tbsim.geometry.polygon2 import java_div as java_divide
 
 WIDTH = 2 * 0.115
 LENGTH = 0.4127
@@ -82,7 +87,7 @@ class CyeBody:
                 x2, y2 = verts[(i + 1) % n]
                 ex = x2 - x1
                 ey = y2 - y1
-                scale = java_divide(ex * (fx - x1) + ey * (fy - y1), ex * ex + ey * ey)
+                scale = java_div(ex * (fx - x1) + ey * (fy - y1), ex * ex + ey * ey)
                 if scale <= 0.0:
                     ox, oy = 0.0, 0.0
                 elif scale >= 1.0:
@@ -126,7 +131,7 @@ class CyeBody:
             x1, y1 = v1
             ex = v2[0] - x1
             ey = v2[1] - y1
-            scale = java_divide(ex * (px - x1) + ey * (py - y1), ex * ex + ey * ey)
+            scale = java_div(ex * (px - x1) + ey * (py - y1), ex * ex + ey * ey)
             cx = (scale * ex + x1) - px
             cy = (scale * ey + y1) - py
             if sqrt(cx * cx + cy * cy) <= radius:
@@ -150,3 +155,7 @@ class CyeBody:
             if segment_crosses(self.body, ax, ay, bx, by) or segment_crosses(self.trailer, ax, ay, bx, by):
                 return True
         return False
+
+    def outlines(self) -> tuple[list[tuple[float, float]], list[tuple[float, float]]]:
+        """Body and trailer outlines as point tuples (for drawing)."""
+        return [(x, y) for x, y in self.body], [(x, y) for x, y in self.trailer]

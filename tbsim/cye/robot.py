@@ -315,7 +315,7 @@ class SimpleCyeSim(CyeSensors, RobotCommon, SimulatedObject):
         ]}
 
     def draw(self, canvas) -> None:  # type: ignore[no-untyped-def]
-        body, trailer = self.shape.corners()
+        body, trailer = self.shape.outlines()
         canvas.polygon(trailer, self.fg, self.fg)
         canvas.polygon(body, self.fg, self.fg)
         t = self.steer.t

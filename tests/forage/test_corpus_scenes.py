@@ -34,7 +34,7 @@ TEAMBOTS_DEFAULT_PACKAGE = frozenset({
     "LoneForwardTeamHomoG", "MattiHetero", "PermHomoG", "SchemaDemo", "SchemaNewHetero",
     "SibHeteroG",
     "forage", "GainsDemo", "GainsDemo2", "capturered", "captureblue", "harrassblue",
-    "ControlCye", "DumbNodeGen", "goeast", "CyeBallNoiseSim",
+    "DumbNodeGen", "goeast",
 })
 
 
