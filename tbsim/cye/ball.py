@@ -69,6 +69,7 @@ class CyeBallSim(SimulatedObject):
         self.picked_up = False
         self.deposited = False
         self.pushes = 0
+        self.ball_hits = 0
         self.resets = 0
         self.rando = JavaRandom(0)
         self._objects: list[Any] = []
@@ -190,9 +191,8 @@ class CyeBallSim(SimulatedObject):
         self.pushes += 1
         ox = self.vel.x
         oy = self.vel.y
-        new_x = _momentum(v.x, ox, MASS_ROBOT, MASS_BALL)
-        _momentum(v.y, oy, MASS_ROBOT, MASS_BALL)  # computed and dropped, as in the original
-        self.vel = Vec2(new_x, oy)
+        # the original also computes the y component, then keeps the old one
+        self.vel = Vec2(_robot_push(v.x, ox), oy)
         time = 0.001
         step = Vec2(time * self.vel.x, time * self.vel.y)
         probe = self.pos.clone()
@@ -208,7 +208,8 @@ class CyeBallSim(SimulatedObject):
         """Another ball's push: unit masses, both components, a 0.5 ms move."""
         ox = self.vel.x
         oy = self.vel.y
-        self.vel = Vec2(_momentum(v.x, ox, 1.0, 1.0), _momentum(v.y, oy, 1.0, 1.0))
+        self.ball_hits += 1
+        self.vel = Vec2(_ball_push(v.x, ox), _ball_push(v.y, oy))
         time = 0.0005
         self.pos.add(Vec2(time * self.vel.x, time * self.vel.y))
         self._sync()
@@ -225,10 +226,12 @@ class CyeBallSim(SimulatedObject):
         log.info("put down")
 
     def report(self) -> dict[str, Any]:
-        """Every Cye ball of the world: where it ended, pushes taken, shot-clock resets."""
+        """Every Cye ball of the world: where it ended, pushes by robots and by balls, shot-clock
+        resets."""
         balls = [o for o in self._objects if isinstance(o, CyeBallSim)] or [self]
         return {"cye_balls": [
-            {"id": b.id, "x": b.x, "y": b.y, "pushes": b.pushes, "shot_clock_resets": b.resets}
+            {"id": b.id, "x": b.x, "y": b.y, "pushes": b.pushes, "ball_hits": b.ball_hits,
+             "shot_clock_resets": b.resets}
             for b in balls
         ]}
 
@@ -236,32 +239,41 @@ class CyeBallSim(SimulatedObject):
         canvas.circle(self.x, self.y, self.radius, self.fg, self.fg)
 
 
-def _momentum(vr: float, vb: float, m_robot: float, m_ball: float) -> float:
-    """The original's new ball speed along one axis from robot speed ``vr`` and ball speed ``vb``
-    (its quadratic, with ``sqrt(...)/2*a`` as written)."""
-    if m_robot == 1.0 and m_ball == 1.0:
-        cm = vr + vb
-        k = 0.5 * vr * vr + 0.5 * vb * vb
-        b = 2 * cm
-        a = 2.0
-        c = cm * cm - 2.0 * k
-        root = _jsqrt(b * b - 4.0 * a * c)
-        plus = b + root / 2 * a
-        minus = b - root / 2 * a
-        robvel = cm - plus
-    else:
-        cm = m_robot * vr + m_ball * vb
-        k = 0.5 * m_robot * vr * vr + 0.5 * m_ball * vb * vb
-        b = 2.0 * m_ball * cm / m_robot
-        a = m_ball * m_ball / m_robot + m_ball
-        c = cm * cm / m_robot - 2 * k
-        root = _jsqrt(b * b - 4 * a * c)
-        plus = b + root / 2 * a
-        minus = b - root / 2 * a
-        robvel = (cm - m_ball * plus) / m_robot
-    if b * b < 4 * a * c or isnan(robvel):
-        return vr
-    if _dsign(robvel) == _dsign(vr):
+def _robot_push(vr: float, vb: float) -> float:
+    """The new ball speed along one axis after a robot moving at ``vr`` hits the ball moving at
+    ``vb``: the original's quadratic in the masses, with ``sqrt(...)/2*a`` as written."""
+    cm = MASS_ROBOT * vr + MASS_BALL * vb
+    k = 0.5 * MASS_ROBOT * vr * vr + 0.5 * MASS_BALL * vb * vb
+    b = 2.0 * MASS_BALL * cm / MASS_ROBOT
+    a = MASS_BALL * MASS_BALL / MASS_ROBOT + MASS_BALL
+    c = cm * cm / MASS_ROBOT - 2 * k
+    root = _jsqrt(b * b - 4 * a * c)
+    plus = b + root / 2 * a
+    minus = b - root / 2 * a
+    robvel = (cm - MASS_BALL * plus) / MASS_ROBOT
+    return _choose(vr, b * b < 4 * a * c, robvel, plus, minus)
+
+
+def _ball_push(vo: float, vb: float) -> float:
+    """The same for a ball moving at ``vo`` hitting this one (unit masses, other constants)."""
+    cm = vo + vb
+    k = 0.5 * vo * vo + 0.5 * vb * vb
+    b = 2 * cm
+    a = 2.0
+    c = cm * cm - 2.0 * k
+    root = _jsqrt(b * b - 4.0 * a * c)
+    plus = b + root / 2 * a
+    minus = b - root / 2 * a
+    robvel = cm - plus
+    return _choose(vo, b * b < 4 * a * c, robvel, plus, minus)
+
+
+def _choose(v: float, complex_roots: bool, robvel: float, plus: float, minus: float) -> float:
+    """The pusher's speed if the roots are complex or NaN, else the root whose implied pusher
+    speed has the pusher's sign."""
+    if complex_roots or isnan(robvel):
+        return v
+    if _dsign(robvel) == _dsign(v):
         return plus
     return minus
 

@@ -35,7 +35,7 @@ def tbsim_register(register):  # type: ignore[no-untyped-def]
 @hookimpl
 def tbsim_report_lines(report: dict[str, Any]) -> list[str] | None:
     """One line per Cye robot (where it ended, refused moves) and per Cye ball (where it ended,
-    pushes, shot-clock resets)."""
+    pushes, shot-clock resets); None when the report has no Cye part."""
     lines = []
     for r in report.get("cye_robots", ()):
         lines.append(
@@ -44,7 +44,7 @@ def tbsim_report_lines(report: dict[str, Any]) -> list[str] | None:
         )
     for b in report.get("cye_balls", ()):
         lines.append(
-            f"ball {b['id']}: at ({b['x']:.3f}, {b['y']:.3f}), pushed {b['pushes']} times, "
-            f"{b['shot_clock_resets']} shot-clock resets"
+            f"ball {b['id']}: at ({b['x']:.3f}, {b['y']:.3f}), pushed {b['pushes']} times by robots "
+            f"and {b.get('ball_hits', 0)} by balls, {b['shot_clock_resets']} shot-clock resets"
         )
     return lines or None

@@ -64,7 +64,7 @@ def test_the_stock_files_run_from_the_command_line(scene: Path, capsys) -> None:
                           "blocked_steps"}
     if scene is CYE_SOCCER:
         (ball,) = trial["cye_balls"]
-        assert ball["id"] == 12 and ball["shot_clock_resets"] == 0
+        assert ball["id"] == 12 and ball["shot_clock_resets"] == 0 and ball["ball_hits"] == 0
 
 
 def test_cye_without_a_timeout_needs_one(capsys) -> None:  # type: ignore[no-untyped-def]
@@ -76,10 +76,11 @@ def test_cye_without_a_timeout_needs_one(capsys) -> None:  # type: ignore[no-unt
 def test_report_lines_come_from_the_domain_hook() -> None:
     report = {"cye_robots": [{"id": 13, "x": 4.25, "y": 1.5, "heading": 5.39, "trailer_x": 4.2,
                               "trailer_y": 1.5, "trailer_heading": 0.77, "blocked_steps": 11}],
-              "cye_balls": [{"id": 12, "x": 4.3, "y": 1.2, "pushes": 14, "shot_clock_resets": 1}]}
+              "cye_balls": [{"id": 12, "x": 4.3, "y": 1.2, "pushes": 14, "ball_hits": 2,
+                             "shot_clock_resets": 1}]}
     assert tbsim_report_lines(report) == [
         "Cye 13: at (4.250, 1.500) heading 5.390 rad, 11 moves refused",
-        "ball 12: at (4.300, 1.200), pushed 14 times, 1 shot-clock resets",
+        "ball 12: at (4.300, 1.200), pushed 14 times by robots and 2 by balls, 1 shot-clock resets",
     ]
     assert tbsim_report_lines({"west": 1, "east": 0}) is None
     lines = make_plugin_manager(autoload=False).hook.tbsim_report_lines(report=report)

@@ -41,6 +41,7 @@ def _both_balls_were_pushed(kernel) -> None:  # type: ignore[no-untyped-def]
     balls = [o for o in kernel.world.objects if hasattr(o, "pushes")]
     assert [b.java_name for b in balls] == ["CyeBallNoiseSim", "CyeBallSim"]
     assert all(b.pushes > 0 for b in balls)
+    assert sum(b.ball_hits for b in balls) > 0  # one ball pushing the other
 
 
 #: what each reference scene is there to exercise (checked on tbsim's side after the replay)
