@@ -23,6 +23,7 @@ Speed is in [−1, 1] (the Cye backs up); ``set_steer_heading`` never reverses.
 
 from __future__ import annotations
 
+from math import sqrt
 from typing import TYPE_CHECKING, Any
 
 from tbsim import jmath as jm
@@ -294,7 +295,7 @@ class SimpleCyeSim(CyeSensors, RobotCommon, SimulatedObject):
     def center_dist(self, fx: float, fy: float) -> float:
         dx = self.x - fx
         dy = self.y - fy
-        return (dx * dx + dy * dy) ** 0.5
+        return sqrt(dx * dx + dy * dy)
 
     def check_collision_circle(self, cx: float, cy: float, radius: float) -> bool:
         return self.shape.disc_collides(cx, cy, radius)
