@@ -35,7 +35,7 @@ TEAMBOTS_DEFAULT_PACKAGE = frozenset({
     "LoneForwardTeamHomoG", "MattiHetero", "PermHomoG", "SchemaDemo", "SchemaNewHetero",
     "SibHeteroG",
     "forage", "capturered", "captureblue", "harrassblue", "DumbNodeGen", "GainsDemo", "GainsDemo2",
-    "ControlCye", "goeast", "CyeBallNoiseSim",
+    "goeast",
 })
 
 
