@@ -86,7 +86,12 @@ def play(spec: RunSpec) -> dict[str, Any]:
         registry = build_registry(pm, paths=spec.paths)
         kernel = Kernel(scene, registry=registry, plugin_manager=pm, math=spec.math,
                         seed=spec.seed, timeout=spec.timeout, options=dict(spec.options))
-        result = kernel.run()
+        if spec.record is not None:
+            from tbsim.render.replay import ReplayRecorder
+
+            result = ReplayRecorder(kernel, spec.record).run()
+        else:
+            result = kernel.run()
     except TbsimError as exc:
         raise GameError(_one_line_error(exc)) from None
     fields: dict[str, Any] = {}

@@ -34,6 +34,8 @@ class RunSpec:
     (None: keep the file's). ``west``/``east`` replace the control system of every robot on that
     side (robots with x < 0 in the file are West). ``options`` are control-system options on top
     of the scene's dictionary (a dict or pairs). ``paths`` are ``--path`` directories.
+    ``record`` is where to write the game's HTML replay (None: no replay); it does not change
+    the game, so it is not part of the game's identity.
     """
 
     file: str | None = None
@@ -45,6 +47,7 @@ class RunSpec:
     timeout: int | None = None
     paths: tuple[str, ...] = ()
     scene: Any = field(default=None, compare=False, repr=False)
+    record: str | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "options", _freeze_options(self.options))

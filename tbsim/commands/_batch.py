@@ -4,6 +4,7 @@ checks, and the call into :func:`tbsim.batch.driver.run_batch`."""
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from collections.abc import Sequence
 
@@ -48,6 +49,11 @@ def add_batch_options(p: argparse.ArgumentParser) -> None:
     add_out(p, "RESULTS.csv", "results file, one row per game; rerunning the command resumes it")
     p.add_argument("--retry-failed", action="store_true",
                    help="when resuming, play again the games recorded as failed or timed out")
+    p.add_argument("--record-dir", metavar="DIR",
+                   help="write an HTML replay of each game played into DIR "
+                        "(WEST-v-EAST-seedN.html; games resumed from --out are not replayed)")
+    p.add_argument("--record-seeds", metavar="LIST",
+                   help="with --record-dir: replay only the games of these seeds, e.g. 3,7 (default: all)")
     p.add_argument("--no-progress", dest="progress", action="store_const", const=False, default=None,
                    help="no progress bar (it is shown only on a terminal anyway)")
 
@@ -58,6 +64,8 @@ def check_batch_args(args: argparse.Namespace) -> None:
         raise TbsimError(f"--wall-limit {args.wall_limit:g}: must be positive")
     if args.timeout is not None and args.timeout <= 0:
         raise TbsimError(f"--timeout {args.timeout}: must be positive for a batch (games must end)")
+    if args.record_seeds is not None and args.record_dir is None:
+        raise TbsimError("--record-seeds needs --record-dir")
     if args.address and args.backend == "process":
         raise TbsimError("--address needs --backend dask or --backend ray")
 
@@ -66,6 +74,26 @@ def seeds_of(args: argparse.Namespace) -> list[int | None]:
     if args.seeds is None:
         return [None]
     return list(parse_seeds(args.seeds))
+
+
+def _with_replays(runs: list[PreparedRun], folder: str, seeds: str | None) -> list[PreparedRun]:
+    """Runs whose games write an HTML replay into ``folder`` (those of ``seeds`` only, if given)."""
+    import dataclasses
+    import os
+
+    chosen = None if seeds is None else set(parse_seeds(seeds))
+    try:
+        os.makedirs(folder, exist_ok=True)
+    except OSError as exc:
+        raise TbsimError(f"--record-dir {folder}: {exc.strerror}") from None
+    out = []
+    for run in runs:
+        if chosen is None or run.seed in chosen:
+            name = re.sub(r"[^A-Za-z0-9._+-]", "_", f"{run.west_team}-v-{run.east_team}-seed{run.seed}") + ".html"
+            spec = dataclasses.replace(run.spec, record=os.path.join(folder, name))
+            run = dataclasses.replace(run, spec=spec)
+        out.append(run)
+    return out
 
 
 def play_from_args(
@@ -80,6 +108,8 @@ def play_from_args(
                      math=math_of(args), timeout=args.timeout, paths=tuple(args.path))
              for seed in seeds_of(args) for w, e in pairs]
     runs = prepare(specs)
+    if args.record_dir is not None:
+        runs = _with_replays(runs, args.record_dir, args.record_seeds)
     results, resumed = run_batch(runs, args.out, jobs=args.jobs, backend=args.backend,
                                  address=args.address, wall_limit=args.wall_limit,
                                  retry_failed=args.retry_failed, progress=args.progress)

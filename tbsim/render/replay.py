@@ -351,8 +351,11 @@ class ReplayRecorder:
         finally:
             if self._trial is not None and self._trial.pending:
                 self._flush(self._trial)
-            if self.frames:
-                self.replay().write(self.path)
+            replay = self.replay() if self.frames else None
+            if replay is not None:
+                replay.write(self.path)
+                if ok:
+                    k.result.replay = replay
             if not ok and self.frames:
                 print(f"tbsim: recording stopped at step {k.steps} of trial {k.trial + 1}; "
                       f"{self.path} holds the {self.frames} frames so far", file=sys.stderr)

@@ -163,3 +163,18 @@ def test_forage_replays_what_the_robots_drew(tmp_path):
     rec.run()
     data = rec.data()
     assert _assert_same_picture(rec, data) > 0
+
+
+def test_a_run_result_displays_its_trials_and_its_replay_inline(tmp_path):
+    from tbsim.batch.specs import with_teams
+
+    scene = with_teams(dsc.load(ROBOCUP), "BasicTeam", "BasicTeam")
+    plain = Kernel(scene, timeout=5000).run()
+    table = plain._repr_html_()
+    assert table.startswith("<table>") and "<iframe" not in table
+    # BasicTeam v BasicTeam: West scores at 4000 ms (the kick-off goal), 101 steps in 5 s
+    assert "<td>1</td><td>1</td><td>0</td><td>4000 1 0</td><td>101</td><td>5 s</td>" in table
+    recorded = ReplayRecorder(Kernel(scene, timeout=5000), str(tmp_path / "g.html")).run()
+    shown = recorded._repr_html_()
+    assert shown.startswith('<iframe srcdoc="') and shown.endswith(table)
+    assert recorded.to_json() == plain.to_json()
