@@ -104,4 +104,5 @@ def test_corpus_scenes_run_or_fail_with_the_unknown_class_error(capsys):
             print("  TeamBots 2.0e classes tbsim lacks: "
                   + ", ".join(f"{n} ({c})" for n, c in missing_teambots.most_common()))
     assert not problems, "\n".join(problems)
-    assert counts["loaded and ran 5000 ms"] >= 19
+    assert not missing_teambots  # every class a TeamBots 2.0e scene names is provided
+    assert counts["loaded and ran 5000 ms"] >= 45
