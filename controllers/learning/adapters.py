@@ -45,6 +45,7 @@ from math import pi, radians, sqrt
 from tbsim import jmath as jm
 from tbsim.errors import TbsimError
 from tbsim.learning import GridTileCoder
+from tbsim.soccer.sensors import RADIUS
 
 __all__ = [
     "StateSpace",
@@ -59,6 +60,7 @@ __all__ = [
     "interception_observation",
     "interception_state",
     "wrap_pi",
+    "goalie_centre",
 ]
 
 PI2 = 2.0 * pi
@@ -167,38 +169,61 @@ def interception_observation(ball_player: tuple[float, float], ball_motion: tupl
     return [_clip(dist, 0.0, 3.2), angle, _clip(speed, 0.0, 0.6), heading], kept
 
 
-class ShootingAdapter:
-    """Observations of the shooter's robot.
+def goalie_centre(robot, goal: tuple[float, float], t: int = -1) -> tuple[float, float] | None:  # type: ignore[no-untyped-def]
+    """Robot → centre of the opponent nearest the goal at ``goal`` (robot → goal), from the
+    ``get_opponents`` sensor (nearest surface points, moved out by the body radius along the
+    same bearing); None when no opponent is in sensor range."""
+    best = None
+    best_d = 0.0
+    gx, gy = goal
+    for v in robot.get_opponents(t):
+        reach = v.r + RADIUS
+        cx = reach * jm.cos(v.t)
+        cy = reach * jm.sin(v.t)
+        d = (cx - gx) * (cx - gx) + (cy - gy) * (cy - gy)
+        if best is None or d < best_d:
+            best = (cx, cy)
+            best_d = d
+    return best
 
-    It reads what the SocSmall sensors report, computed straight from the simulator's state:
-    ``get_ball()`` and ``get_opponents_goal()`` are ``target − position`` whose x, y components
-    are exactly these differences (the sensors also build polar forms, which cost three atan2
-    calls each and are not needed). The goalie is the opponent robot nearest the attacked goal,
-    taken at its centre (``get_opponents()`` reports the nearest surface point).
+
+class ShootingAdapter:
+    """Observations of the shooter's robot, through its own SocSmall sensors.
+
+    Everything is egocentric, as a player in a match sees it: ``get_ball()`` (robot → ball),
+    ``get_opponents_goal()`` (robot → the attacked goal's centre) and ``get_opponents()`` (robot →
+    each opponent's nearest surface point). The goalie is the opponent nearest the attacked goal,
+    taken at its centre (:func:`goalie_centre`); with no opponent in range the goalie is taken to
+    stand at the goal centre. The attacked side comes from the same sensors (position + goal
+    vector), so the adapter works unchanged in the drill and in a match, on either side.
     """
 
     space = SHOOTING_SPACE
     actions_deg = SHOOTING_ACTIONS_DEG
 
-    def __init__(self, robot) -> None:  # type: ignore[no-untyped-def]
+    def __init__(self, robot, require_goalie: bool = True) -> None:  # type: ignore[no-untyped-def]
         self.robot = robot
-        self.sign = 1.0 if robot.goal_x > 0 else -1.0
         self.offsets_rad = [radians(d) for d in self.actions_deg]
-        opponents = [o for o in robot.world.robots if o.vision_class != robot.vision_class]
-        if not opponents:
+        if require_goalie and not robot.get_opponents(-1):
             raise TbsimError("the learning shooter has no goalie: no robot of the other team")
-        gx = robot.goal_x
-        self.goalie = min(opponents, key=lambda o: (o.x - gx) ** 2 + o.y ** 2)
-        self.ball = robot.world.ball
+
+    @property
+    def sign(self) -> float:
+        """+1 when the robot attacks the East goal (angles are measured from there)."""
+        r = self.robot
+        return 1.0 if r.get_position(-1).x + r.get_opponents_goal(-1).x > 0 else -1.0
 
     def vectors(self) -> tuple[tuple[float, float], tuple[float, float], tuple[float, float]]:
-        """(robot → ball, ball → goal centre, ball → goalie centre), field axes."""
+        """(robot → ball, ball → goal centre, ball → goalie centre), field axes, from sensors."""
         r = self.robot
-        b = self.ball
-        k = self.goalie
+        b = r.get_ball(-1)
+        g = r.get_opponents_goal(-1)
         bx = b.x
         by = b.y
-        return (bx - r.x, by - r.y), (r.goal_x - bx, 0.0 - by), (k.x - bx, k.y - by)
+        goal = (g.x, g.y)
+        k = goalie_centre(r, goal)
+        kx, ky = goal if k is None else k
+        return (bx, by), (g.x - bx, g.y - by), (kx - bx, ky - by)
 
     def observe(self) -> tuple[list[float], float]:
         """The observation and the bearing ball → goal centre (field frame, radians)."""
@@ -206,16 +231,17 @@ class ShootingAdapter:
         return shooting_observation(bg, bk, self.sign), jm.atan2(bg[1], bg[0])
 
     def raw_state(self) -> list[float]:
-        """The state variables before clipping (diagnostics; reads the world, changes nothing)."""
+        """The state variables before clipping (diagnostics; reads sensors, changes nothing)."""
         _, bg, bk = self.vectors()
         return shooting_state(bg, bk, self.sign)
 
 
 class InterceptionAdapter:
-    """Observations of the interceptor's robot; keeps the one-step ball-position history.
+    """Observations of the interceptor's robot, through its own sensors; keeps the one-step
+    history of the ball's position.
 
-    Positions are read as the sensors report them (``get_position()`` and ``get_ball()``'s
-    x, y components), straight from the simulator's state.
+    The ball's position is what the robot perceives: ``get_position()`` + ``get_ball()``; its
+    motion is the one-step difference of that, the vector ball → player is ``−get_ball()``.
     """
 
     space = INTERCEPTION_SPACE
@@ -223,7 +249,6 @@ class InterceptionAdapter:
 
     def __init__(self, robot) -> None:  # type: ignore[no-untyped-def]
         self.robot = robot
-        self.ball = robot.world.ball
         self.offsets_rad = [radians(d) for d in self.actions_deg]
         self.reset()
 
@@ -232,19 +257,21 @@ class InterceptionAdapter:
         self._prev: tuple[float, float] | None = None
         self._heading = 0.0
 
+    def _sense(self) -> tuple[float, float, float, float]:
+        """(robot → ball x, y; perceived ball position x, y)."""
+        r = self.robot
+        p = r.get_position(-1)
+        b = r.get_ball(-1)
+        return b.x, b.y, p.x + b.x, p.y + b.y
+
     def remember(self) -> None:
         """Record the ball position (the warm-up step before an episode's first observation)."""
-        b = self.ball
-        self._prev = (b.x, b.y)
+        _, _, bx, by = self._sense()
+        self._prev = (bx, by)
 
     def observe(self, dt: float, advance: bool = True) -> tuple[list[float], float]:
         """The observation and the bearing player → ball; ``advance`` moves the history on."""
-        b = self.ball
-        r = self.robot
-        bx = b.x
-        by = b.y
-        rbx = bx - r.x
-        rby = by - r.y
+        rbx, rby, bx, by = self._sense()
         prev = self._prev if self._prev is not None else (bx, by)
         obs, heading = interception_observation((-rbx, -rby), (bx - prev[0], by - prev[1]), dt,
                                                 self._heading)
@@ -256,12 +283,7 @@ class InterceptionAdapter:
     def raw_state(self, dt: float) -> list[float]:
         """The state variables before clipping, from the same history as the next
         :meth:`observe` (diagnostics; pure: the history does not move)."""
-        b = self.ball
-        r = self.robot
-        bx = b.x
-        by = b.y
+        rbx, rby, bx, by = self._sense()
         prev = self._prev if self._prev is not None else (bx, by)
-        rbx = bx - r.x  # negated below exactly as observe() does (signed zeros included)
-        rby = by - r.y
         return interception_state((-rbx, -rby), (bx - prev[0], by - prev[1]), dt,
                                   self._heading)[0]

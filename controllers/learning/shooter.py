@@ -24,7 +24,7 @@ from tbsim.geometry.units import best_turn_rad
 from tbsim.controllers.learning.adapters import ShootingAdapter, shooting_observation
 from tbsim.controllers.learning.base import LearningControlSystem
 
-__all__ = ["LearningShooter"]
+__all__ = ["LearningShooter", "aim_and_kick"]
 
 APPROACH_BEHIND = 0.08
 KICK_BEHIND = 0.07
@@ -63,31 +63,38 @@ class LearningShooter(LearningControlSystem):
         if self.kicked:
             r.set_speed(-1, 0.0)
             return
-        dt = self.referee.dt
         heading = self._bearing + self.adapter.offsets_rad[self.action]
-        ux = jm.cos(heading)
-        uy = jm.sin(heading)
-        bx, by = self._ball  # robot -> ball
-        along = bx * ux + by * uy  # how far the robot is behind the ball along the kick line
-        lateral = -bx * uy + by * ux
-        if LANE_NEAR <= along <= LANE_FAR and abs(lateral) <= LANE_WIDTH:
-            r.set_steer_heading(-1, heading)
-            err = abs(best_turn_rad(r.get_steer_heading(-1), heading))
-            if err <= AIM_TOLERANCE:
-                if r.can_kick(-1):
-                    r.kick(-1)
-                    self.referee.report_kick()
-                    self.kicked = True
-                    r.set_speed(-1, 0.0)
-                    return
-                r.set_speed(-1, min(1.0, max(0.0, along - KICK_BEHIND) / (MAX_SPEED * dt)))
-            else:
+        if aim_and_kick(r, self._ball, heading, self.referee.dt):
+            self.referee.report_kick()
+            self.kicked = True
+
+
+def aim_and_kick(r, ball: tuple[float, float], heading: float, dt: float) -> bool:  # type: ignore[no-untyped-def]
+    """One step of the aim-and-kick behaviour (module docstring) for the kick ``heading``, with
+    ``ball`` the vector robot → ball; True when it kicked (the robot then stands still). Shared
+    with the match skills of :mod:`tbsim.controllers.hybrid`, so drill and match kick alike."""
+    ux = jm.cos(heading)
+    uy = jm.sin(heading)
+    bx, by = ball
+    along = bx * ux + by * uy  # how far the robot is behind the ball along the kick line
+    lateral = -bx * uy + by * ux
+    if LANE_NEAR <= along <= LANE_FAR and abs(lateral) <= LANE_WIDTH:
+        r.set_steer_heading(-1, heading)
+        err = abs(best_turn_rad(r.get_steer_heading(-1), heading))
+        if err <= AIM_TOLERANCE:
+            if r.can_kick(-1):
+                r.kick(-1)
                 r.set_speed(-1, 0.0)
-            return
-        px = bx - APPROACH_BEHIND * ux  # robot -> approach point
-        py = by - APPROACH_BEHIND * uy
-        dist = sqrt(px * px + py * py)
-        to_point = jm.atan2(py, px)
-        r.set_steer_heading(-1, to_point)
-        residual = max(0.0, abs(best_turn_rad(r.get_steer_heading(-1), to_point)) - TURN_PER_STEP)
-        r.set_speed(-1, min(1.0, dist / (MAX_SPEED * dt)) * max(0.0, cos(residual)))
+                return True
+            r.set_speed(-1, min(1.0, max(0.0, along - KICK_BEHIND) / (MAX_SPEED * dt)))
+        else:
+            r.set_speed(-1, 0.0)
+        return False
+    px = bx - APPROACH_BEHIND * ux  # robot -> approach point
+    py = by - APPROACH_BEHIND * uy
+    dist = sqrt(px * px + py * py)
+    to_point = jm.atan2(py, px)
+    r.set_steer_heading(-1, to_point)
+    residual = max(0.0, abs(best_turn_rad(r.get_steer_heading(-1), to_point)) - TURN_PER_STEP)
+    r.set_speed(-1, min(1.0, dist / (MAX_SPEED * dt)) * max(0.0, cos(residual)))
+    return False

@@ -45,6 +45,7 @@ BUILTIN_PLUGINS = (
     "tbsim.controllers.ctf.stock",
     "tbsim.controllers.network.stock",
     "tbsim.controllers.learning.plugin",
+    "tbsim.controllers.hybrid.plugin",
 )
 
 __all__ = [
