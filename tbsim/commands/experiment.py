@@ -1,5 +1,8 @@
-"""``tbsim experiment paper``: reproduce Leng & Lim (2011) — Table 1, Figs 6, 7, 9, 11 — as CSV
-files, PNG plots (with matplotlib) and ``REPORT.md``."""
+"""``tbsim experiment SUITE``: ``paper`` reproduces Leng & Lim (2011) — Table 1, Figs 6, 7, 9, 11 —
+as CSV files, PNG plots (with matplotlib) and ``REPORT.md``; ``team`` plays the hybrid team with
+learned and with scripted skills against every stock team (league table, ``REPORT.md``);
+``cooperative`` trains the hybrid team's shared role policy online over full games (learning
+curve)."""
 
 from __future__ import annotations
 
@@ -7,32 +10,66 @@ import argparse
 import os
 import sys
 
-from tbsim.commands._common import add_jobs, add_math, add_out, add_quiet, add_seed, check_jobs, math_of
+from tbsim.commands._common import (
+    add_jobs,
+    add_math,
+    add_out,
+    add_quiet,
+    add_seed,
+    add_set,
+    check_jobs,
+    math_of,
+    parse_sets,
+)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "experiment", help="reproduce the experiments of Leng & Lim (2011) (tables, plots, report)",
-        description="Run the learning experiments of Leng & Lim (2011) and write Table 1, Figs 6, "
-                    "7, 9 and 11 as CSV and PNG files and REPORT.md. Complete runs found in DIR are "
-                    "reused, so an interrupted command can be started again.")
-    p.add_argument("suite", choices=("paper",), help="the experiment suite")
+        description="paper: run the learning experiments of Leng & Lim (2011) and write Table 1, "
+                    "Figs 6, 7, 9 and 11 as CSV and PNG files and REPORT.md. team: the hybrid "
+                    "team (learned vs scripted skills) against every stock team, both sides, "
+                    "league table and REPORT.md. cooperative: the hybrid team learns its role "
+                    "policy online over full games (learning curve). Complete runs found in DIR "
+                    "are reused, so an interrupted command can be started again.")
+    p.add_argument("suite", choices=("paper", "team", "cooperative"), help="the experiment suite")
     p.add_argument("--profile", choices=("quick", "full"), default="quick",
-                   help="quick: a few minutes on 2 cores; full: 30 runs x 2000 episodes (hours)")
+                   help="paper: quick: a few minutes on 2 cores; full: 30 runs x 2000 episodes")
     add_out(p, "DIR", "output directory")
     add_jobs(p, "parallel worker processes (default: all cores)")
     p.add_argument("--only", metavar="NAMES",
-                   help="comma-separated experiments, e.g. table1,fig9 (default: all)")
+                   help="paper: comma-separated experiments, e.g. table1,fig9 (default: all)")
     add_seed(p, "seed of run 0 (run r uses seed+r)", default=1)
+    p.add_argument("--seeds", type=int, default=10,
+                   help="team: games per opponent, variant and side (default 10)")
+    p.add_argument("--game-time", type=float, default=120.0, metavar="S",
+                   help="team, cooperative: simulated seconds per game (default 120)")
+    p.add_argument("--opponents", metavar="TEAMS",
+                   help="team, cooperative: comma-separated stock teams (team: default every "
+                        "registered one; cooperative: default GoToBall,BasicTeam)")
+    p.add_argument("--games", type=int, default=40,
+                   help="cooperative: games to train for (default 40)")
+    p.add_argument("--eval-every", type=int, default=0, metavar="N",
+                   help="cooperative: also play a greedy evaluation game after every N games")
+    add_set(p, "team, cooperative: an option for the hybrid team (repeatable)")
     add_quiet(p)
     add_math(p)
     p.set_defaults(func=experiment)
 
 
+def _command(args: argparse.Namespace) -> str:
+    return "tbsim experiment " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else \
+        f"tbsim experiment {args.suite} --out {args.out}"
+
+
 def experiment(args: argparse.Namespace) -> int:
+    check_jobs(args)
+    if args.suite == "team":
+        return _team(args)
+    if args.suite == "cooperative":
+        return _cooperative(args)
     from tbsim.experiments.suite import run_paper
 
-    check_jobs(args)
     only = [s.strip() for s in args.only.split(",") if s.strip()] if args.only else None
     command = "tbsim experiment " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else \
         f"tbsim experiment paper --profile {args.profile} --out {args.out}"
@@ -49,5 +86,39 @@ def experiment(args: argparse.Namespace) -> int:
         if not res["plots"]:
             print("note: matplotlib is not installed, so no PNG plots were drawn (CSV files only); "
                   "pip install 'tbsim[plot]' to get them", file=sys.stderr)
+        print(f"report: {os.path.join(args.out, 'REPORT.md')}")
+    return 0
+
+
+def _teams(text: str | None) -> list[str] | None:
+    return [t.strip() for t in text.split(",") if t.strip()] if text else None
+
+
+def _team(args: argparse.Namespace) -> int:
+    from tbsim.experiments.team import run_team_league
+
+    progress = None if args.quiet else (lambda line: print(line, file=sys.stderr, flush=True))
+    res = run_team_league(args.out, seeds=args.seeds, seed=args.seed,
+                          opponents=_teams(args.opponents), game_time=args.game_time,
+                          jobs=args.jobs, math=math_of(args),
+                          options=tuple(parse_sets(args.set).items()), progress=progress,
+                          command=_command(args))
+    if not args.quiet:
+        print(f"{res['games']} games ({res['new_games']} new) in {res['elapsed_s'] / 60:.1f} min")
+        print(f"report: {os.path.join(args.out, 'REPORT.md')}")
+    return 0
+
+
+def _cooperative(args: argparse.Namespace) -> int:
+    from tbsim.experiments.cooperative import run_cooperative
+
+    progress = None if args.quiet else (lambda line: print(line, file=sys.stderr, flush=True))
+    res = run_cooperative(args.out, games=args.games, seed=args.seed,
+                          opponents=_teams(args.opponents), game_time=args.game_time,
+                          eval_every=args.eval_every, math=math_of(args),
+                          options=tuple(parse_sets(args.set).items()), progress=progress,
+                          command=_command(args))
+    if not args.quiet:
+        print(f"{res['games']} games ({res['new_games']} new) in {res['elapsed_s'] / 60:.1f} min")
         print(f"report: {os.path.join(args.out, 'REPORT.md')}")
     return 0
