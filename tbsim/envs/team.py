@@ -19,7 +19,10 @@ for East so both sides attack +x) and acts with the soccer action sets there. Re
 ``max_steps`` truncates every agent, ``terminate_on_goal`` terminates them at a goal; then
 ``agents`` is empty. ``paths`` are team directories, as with ``tbsim run --path``. ``state()``
 is the whole field in field axes (ball, every robot's position and heading), for centralised
-critics.
+critics. ``west_team`` / ``east_team`` replace the control class of every robot line of that side
+first (as ``tbsim run --west/--east`` do), e.g. ``SoccerParallelEnv(west=5, east=0,
+east_team="HybridTeam")`` trains five agents against the hybrid team of
+:mod:`tbsim.controllers.hybrid`.
 
 Seeding: ``reset(seed=s)`` plays the game of kernel seed ``s`` (``tbsim run --seed s`` with the
 learners' robot lines driven from outside); later ``reset()`` calls draw their seeds from a
@@ -89,11 +92,16 @@ class SoccerParallelEnv(ParallelEnv):
                  gamma: float = 1.0, terminate_on_goal: bool = False, reward_goal: float = 1.0,
                  reward_concede: float = -1.0, options: Mapping[str, Any] | None = None,
                  math: str = "exact", paths: Sequence[str] = (),
-                 render_mode: str | None = None, render_width: int = 480) -> None:
+                 render_mode: str | None = None, render_width: int = 480,
+                 west_team: str | None = None, east_team: str | None = None) -> None:
         check_render_mode(render_mode)
         self.render_mode = render_mode
         self.render_width = int(render_width)
         self.scene = load_scene(scene)
+        if west_team or east_team:  # e.g. east_team="HybridTeam": learn against the hybrid team
+            from tbsim.batch.specs import with_teams
+
+            self.scene = with_teams(self.scene, west_team, east_team)
         chosen = choose_agents(self.scene, west, east, agents)
         self.match = SoccerMatch(self.scene, chosen, continuous=continuous, mirror=mirror,
                                  options=options, math=math,
