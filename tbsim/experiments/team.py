@@ -234,6 +234,14 @@ def _write_report(path: str, table: list[dict[str, Any]], config: dict[str, Any]
     for e in table:
         lines.append(f"| {e['opponent']} | {_fmt(e['learned'])} | {_fmt(e['scripted'])} | "
                      f"{_fmt(e['paired_diff'])} | {_verdict(e['paired_diff'])} |")
+    verdicts: dict[str, list[str]] = {}
+    for e in table:
+        verdicts.setdefault(_verdict(e["paired_diff"]), []).append(e["opponent"])
+    lines += ["", "Summary (paired learned − scripted, 95 % CI excluding 0):", ""]
+    for v in ("learned skills help", "learned skills hurt", "no clear difference",
+              "too few games"):
+        if v in verdicts:
+            lines.append(f"* {v}: {len(verdicts[v])} ({', '.join(verdicts[v])})")
     lines += ["", "By side (mean goal difference [95 % CI]):", "",
               "| opponent | learned, West | learned, East | scripted, West | scripted, East |",
               "|---|---|---|---|---|"]
