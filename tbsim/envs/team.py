@@ -20,7 +20,7 @@ for East so both sides attack +x) and acts with the soccer action sets there. Re
 ``agents`` is empty. ``paths`` are team directories, as with ``tbsim run --path``. ``state()``
 is the whole field in field axes (ball, every robot's position and heading), for centralised
 critics. ``west_team`` / ``east_team`` replace the control class of every robot line of that side
-first (as ``tbsim run --west/--east`` do), e.g. ``SoccerParallelEnv(west=5, east=0,
+first (as ``tbsim batch --west/--east`` do), e.g. ``SoccerParallelEnv(west=5, east=0,
 east_team="HybridTeam")`` trains five agents against the hybrid team of
 :mod:`tbsim.controllers.hybrid`.
 
