@@ -10,6 +10,9 @@ key (after ``hybrid_``)     default     meaning
 skills                      learned     learned | scripted: the shooter and interceptor
                                         roles use the learned skills or their scripted
                                         fallbacks (kick at the goal centre; chase the ball)
+learned_shooter             true        with skills=learned: false plays the scripted kick
+learned_interceptor         true        with skills=learned: false plays the scripted chase
+                                        (the two switch one skill off, for ablations)
 shooter_weights             packaged    .npz from ``tbsim learn descriptions/shooting.dsc``
 interceptor_weights         packaged    .npz from ``tbsim learn descriptions/interception.dsc``
 unseen                      scripted    scripted | greedy: in a state the skill never
@@ -52,6 +55,8 @@ PACKAGED_WEIGHTS = {
 @dataclass(frozen=True)
 class HybridSettings:
     skills: str
+    learned_shooter: bool
+    learned_interceptor: bool
     shooter_weights: str
     interceptor_weights: str
     unseen: str
@@ -83,6 +88,8 @@ def read_hybrid_settings(options: dict[str, Any], east: bool) -> HybridSettings:
     o = OptionReader(side_options(options, east), "HybridTeam")
     return HybridSettings(
         skills=o.choice("hybrid_skills", "learned", {"learned": "learned", "scripted": "scripted"}),
+        learned_shooter=o.bool("hybrid_learned_shooter", True),
+        learned_interceptor=o.bool("hybrid_learned_interceptor", True),
         shooter_weights=o.str("hybrid_shooter_weights") or PACKAGED_WEIGHTS["shooter"],
         interceptor_weights=o.str("hybrid_interceptor_weights") or PACKAGED_WEIGHTS["interceptor"],
         unseen=o.choice("hybrid_unseen", "scripted", {"scripted": "scripted", "greedy": "greedy"}),

@@ -40,9 +40,10 @@ class HybridTeam(ControlSystem):
         self.settings: HybridSettings = read_hybrid_settings(self.options, r.east)
         s = self.settings
         learned = s.skills == "learned"
-        shooter = load_skill(self.context, "shooting", s.shooter_weights, s.unseen) if learned else None
+        shooter = (load_skill(self.context, "shooting", s.shooter_weights, s.unseen)
+                   if learned and s.learned_shooter else None)
         interceptor = (load_skill(self.context, "interception", s.interceptor_weights, s.unseen)
-                       if learned else None)
+                       if learned and s.learned_interceptor else None)
         self.skills = Skills(r, shooter, interceptor)
         self.board: TeamBoard = board_of(self.context, r.east, self._make_board)
         self.num = r.get_player_number(-1)
