@@ -184,6 +184,31 @@ class _ObjectTrack:
         self._offsets: list[int] = []
         self._buf: array = array("d")
         self._chunk_poses: array = array("q")
+        #: for a static object: what its first frame captured, and what would show it moved
+        self.first: tuple[int, list[float], tuple[int, ...]] | None = None
+        self.key: tuple = ()
+
+    def capture_first(self) -> None:
+        """Keep the first frame's capture, to repeat it if the object turns out to move."""
+        self.first = (self._sigs[0], list(self._buf[self._offsets[0]:]), tuple(self._chunk_poses[:4]))
+        self.key = _static_key(self.obj)
+
+    def repeat_first(self, frames: int) -> None:
+        """Record the first frame's capture ``frames`` more times (the frames it stood still)."""
+        assert self.first is not None
+        sig, nums, pose = self.first
+        for _ in range(frames):
+            self._offsets.append(len(self._buf))
+            self._buf.extend(nums)
+            self._chunk_poses.extend(pose)
+            self._sigs.append(sig)
+
+
+def _static_key(obj: Any) -> tuple:
+    """What changes when an object without dynamics is moved or changed by another (a forager
+    carrying an attractor, a delivered one turning invisible)."""
+    return (getattr(obj, "x", None), getattr(obj, "y", None), _angles(obj),
+            getattr(obj, "vision_class", None))
 
 
 class _TrialTrack:
@@ -196,6 +221,8 @@ class _TrialTrack:
         #: what each frame draws: every object in the first frame, then only moving ones
         self.first_plan = [(ot, ot.obj) for ot in self.objects]
         self.plan = [(ot, ot.obj) for ot in self.objects if not ot.static]
+        #: objects drawn once, watched every frame in case another object moves them
+        self.still = [ot for ot in self.objects if ot.static]
         #: objects with a state string, recorded every frame (labels, the page's status line)
         self.stateful = []
         for ot in self.objects:
@@ -248,7 +275,10 @@ class ReplayRecorder:
         string_id = self.interner.string
         sig_id = track.sig_id
         S = POSE_SCALE
-        plan = track.plan if len(track.times) > 1 else track.first_plan
+        first = len(track.times) == 1
+        if not first and track.still:
+            self._promote_moved(track)
+        plan = track.first_plan if first else track.plan
         for ot, obj, state_text, states in track.stateful:
             states.append(string_id(state_text() or ""))
         for ot, obj in plan:
@@ -260,10 +290,28 @@ class ReplayRecorder:
             ot._chunk_poses.extend((round(getattr(obj, "x", 0.0) * S), round(getattr(obj, "y", 0.0) * S),
                                     round(st * S), round(turret * S)))
             ot._sigs.append(sig_id(tuple(sig)))
+        if first:
+            for ot in track.still:
+                ot.capture_first()
         track.pending += 1
         self.frames += 1
         if track.pending >= CHUNK_FRAMES:
             self._flush(track)
+
+    @staticmethod
+    def _promote_moved(track: _TrialTrack) -> None:
+        """An object without dynamics that something else moved is recorded every frame from
+        now on, its earlier frames being its first one repeated."""
+        moved = [ot for ot in track.still if _static_key(ot.obj) != ot.key]
+        if not moved:
+            return
+        drawn = len(track.times) - 1  # frames recorded before this one
+        for ot in moved:
+            ot.repeat_first(drawn - len(ot.lists) - len(ot._sigs))
+            ot.static = False
+            ot.first = None
+            track.still.remove(ot)
+            track.plan.append((ot, ot.obj))
 
     def _flush(self, track: _TrialTrack) -> None:
         """Localise the captured chunk of every object into templates and template lists."""

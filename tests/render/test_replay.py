@@ -163,6 +163,12 @@ def test_forage_replays_what_the_robots_drew(tmp_path):
     rec.run()
     data = rec.data()
     assert _assert_same_picture(rec, data) > 0
+    # an attractor (no dynamics of its own) that a forager picked up moves with it: it is
+    # recorded in every frame from then on, so the picture above stays right
+    (trial,) = data["trials"]
+    carried = [o for o, obj in zip(trial["objects"], rec.kernel.world.objects)
+               if type(obj).__name__ == "AttractorSim" and not o["static"]]
+    assert carried and all(len(_cum(o["poses"][0])) == len(_cum(trial["times"])) for o in carried)
 
 
 def test_a_run_result_displays_its_trials_and_its_replay_inline(tmp_path):
