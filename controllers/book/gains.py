@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from tbsim.controllers.walls.schemademo import AVOID_GAIN, MTG_GAIN, NOISE_GAIN, SchemaDemo
 from tbsim.geometry.vec2 import Vec2
+from tbsim.plugins.options import Option
 
 BUTTONS = ("start", "stop", "reset")
 VECTOR_SUM = "vector sum"
@@ -39,6 +40,14 @@ class ParamBox:
 
 class GainsDemo(SchemaDemo):
     """SchemaDemo whose gains, and start/stop/reset, come from a :class:`ParamBox`."""
+
+    #: the window's values, read from the options (``float()`` reads the gains)
+    declared_options = (
+        Option("mtggain", "number", MTG_GAIN, "move-to-goal gain"),
+        Option("noisegain", "number", NOISE_GAIN, "noise gain"),
+        Option("avoidgain", "number", AVOID_GAIN, "avoid-obstacles gain"),
+        Option("button", "text", "start", "the last button pressed", choices=BUTTONS),
+    )
 
     pb: ParamBox | None = None
 
@@ -71,6 +80,10 @@ class GainsDemo(SchemaDemo):
 
 class GainsDemo2(GainsDemo):
     """GainsDemo with a choice of operator: vector sum or winner-take-all."""
+
+    declared_options = GainsDemo.declared_options + (
+        Option("operator", "text", VECTOR_SUM, "'vector sum'; any other value is winner-take-all"),
+    )
 
     def read_box(self) -> str:
         but = super().read_box()

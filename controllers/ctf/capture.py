@@ -74,6 +74,9 @@ OPEN, TRIGGER, CLOSED = 1.0, -1.0, 0.0
 class _CaptureTeam(ControlSystemCapture):
     """The shared Clay design; subclasses set the constants that differ."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     java_name = "capture"
     #: what configure() prints (captureblue still says "capturered")
     banner = "capturered .Configure()"

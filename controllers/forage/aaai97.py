@@ -60,6 +60,9 @@ DELIVER1, DOCK4, BACKUP1_4, BACKUP2_4, BLINDDOCK4, NONPROGRESS = 12, 13, 14, 15,
 class ForageAAAI97(ControlSystemMFN150):
     """The ForageAAAI97 domain's ``forage`` control system."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     def configure(self) -> None:
         robot = self.robot
         robot.set_obstacle_max_range(3.0)

@@ -53,6 +53,9 @@ OPEN, TRIGGER, CLOSED = 1.0, -1.0, 0.0
 class Forage(ControlSystemMFN150):
     """The Forage domain's ``forage`` control system."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     def configure(self) -> None:
         robot = self.robot
         robot.set_obstacle_max_range(3.0)

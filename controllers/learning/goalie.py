@@ -18,6 +18,7 @@ from math import cos, radians, sqrt
 from tbsim import jmath as jm
 from tbsim.geometry.units import best_turn_rad
 from tbsim.kernel.control import DONE, OK, ControlSystem
+from tbsim.plugins.options import Option
 from tbsim.scenarios.options import OptionReader
 from tbsim.scenarios.referee import find_referee
 from tbsim.soccer.robot import GOAL_X
@@ -34,6 +35,14 @@ class ScriptedGoalie(ControlSystem):
     """Guards its own goal mouth by moving north and south on its goal line."""
 
     robot_kind = "SocSmall"
+    declared_options = (
+        Option("goalie", "choice", "tracking", "tracking follows the ball's y; patrol bounces"
+               " between the posts", choices=tuple(GOALIE_MODES)),
+        Option("goalie_x", "float", GOAL_X - 0.10, "goal line |x| it guards (m)",
+               lo=0.0, hi=1.31),
+        Option("goalie_y_limit", "float", 0.25, "|y| limit (m)", lo=0.0, hi=0.7),
+        Option("goalie_speed", "float", MAX_SPEED, "speed (m/s)", lo=0.0, hi=MAX_SPEED),
+    )
 
     def configure(self) -> None:
         o = OptionReader(self.options, "ScriptedGoalie")

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from tbsim.controllers.learning.adapters import InterceptionAdapter
 from tbsim.controllers.learning.base import LearningControlSystem
+from tbsim.controllers.learning.settings import learner_options
 
 __all__ = ["LearningInterceptor"]
 
@@ -17,6 +18,7 @@ class LearningInterceptor(LearningControlSystem):
     """Ball interception with Sarsa(λ)/Q(λ) over the paper's 4 variables, 11 headings."""
 
     DEFAULT_ALPHA = 0.007
+    declared_options = learner_options(DEFAULT_ALPHA)
     scenario = "interception"
     referee_hint = "a tbsim.scenarios.InterceptionReferee"
 

@@ -33,9 +33,10 @@ from dataclasses import asdict, dataclass
 from typing import Any
 
 from tbsim.errors import TbsimError
+from tbsim.plugins.options import Option
 from tbsim.scenarios.options import OptionReader
 
-__all__ = ["ALGORITHMS", "TRACES", "LearnerSettings", "read_settings"]
+__all__ = ["ALGORITHMS", "TRACES", "LearnerSettings", "learner_options", "read_settings"]
 
 #: accepted spellings -> canonical algorithm name of :mod:`tbsim.learning`
 ALGORITHMS = {
@@ -96,6 +97,30 @@ class LearnerSettings:
             return self.alpha_per_weight
         assert self.alpha_total is not None
         return self.alpha_total / self.tilings
+
+
+def learner_options(default_alpha: float) -> tuple[Option, ...]:
+    """The options :func:`read_settings` reads, as a learning controller declares them."""
+    return (
+        Option("algorithm", "choice", "sarsa", "TD(λ) algorithm", choices=tuple(ALGORITHMS)),
+        Option("traces", "choice", "replacing", "eligibility traces (dutch, the default, for"
+               " true_online)", choices=tuple(TRACES)),
+        Option("alpha", "float", default_alpha, "the paper's α: step size summed over the tilings",
+               lo=0.0),
+        Option("alpha_per_weight", "float", None, "per-weight step size (wins over alpha)", lo=0.0),
+        Option("gamma", "float", 0.93, "discount", lo=0.0, hi=1.0),
+        Option("lambda", "float", 0.9, "trace decay", lo=0.0, hi=1.0),
+        Option("epsilon", "float", 0.1, "ε-greedy exploration", lo=0.0, hi=1.0),
+        Option("tilings", "int", 8, "number of tilings", lo=1, hi=256),
+        Option("offsets", "choice", "random", "tile offsets", choices=tuple(OFFSETS)),
+        Option("zmin", "float", 0.01, "traces below this are dropped", lo=0.0, hi=0.999),
+        Option("bootstrap_on_truncation", "bool", True, "bootstrap at the time cap"),
+        Option("decision_interval", "int", 1, "simulation steps per decision (SMDP)", lo=1),
+        Option("learning", "bool", True, "false: greedy, no updates (evaluation)"),
+        Option("learner", "text", None, "learner name in the run (default CLASS@ROBOT_ID)"),
+        Option("load_weights", "text", None, ".npz weights to start from"),
+        Option("save_weights", "text", None, ".npz written at the end of each trial"),
+    )
 
 
 def read_settings(options: dict[str, str], owner: str, default_alpha: float) -> LearnerSettings:

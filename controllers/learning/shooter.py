@@ -23,6 +23,7 @@ from tbsim.geometry.units import best_turn_rad
 
 from tbsim.controllers.learning.adapters import ShootingAdapter, shooting_observation
 from tbsim.controllers.learning.base import LearningControlSystem
+from tbsim.controllers.learning.settings import learner_options
 
 __all__ = ["LearningShooter"]
 
@@ -38,6 +39,7 @@ class LearningShooter(LearningControlSystem):
     """Shooting past a goalie with Sarsa(λ)/Q(λ) over the paper's 4 variables, 19 kick directions."""
 
     DEFAULT_ALPHA = 0.1
+    declared_options = learner_options(DEFAULT_ALPHA)
     scenario = "shooting"
     referee_hint = "a tbsim.scenarios.ShootingReferee"
 

@@ -19,6 +19,7 @@ from tbsim.communication import CommunicationError, StringMessage
 from tbsim.jrandom import JavaRandom
 from tbsim.kernel.control import OK
 from tbsim.network.control import ControlSystemNetNode
+from tbsim.plugins.options import Option
 
 log = logging.getLogger("tbsim.controllers.network")
 
@@ -34,6 +35,8 @@ class DumbNodeGen(ControlSystemNetNode):
     """Forwards every message it receives to a random neighbour; node 0 sends the first one."""
 
     java_name = "DumbNodeGen"
+    #: ``topology`` is only logged (from the dictionary; ``--set`` does not reach it)
+    declared_options = (Option("topology", "text", None, "logged at configure, never used"),)
 
     def configure(self) -> None:
         robot = self.robot
@@ -82,6 +85,7 @@ class DumbNode(ControlSystemNetNode):
     """A node that does nothing."""
 
     java_name = "DumbNode"
+    declared_options = ()
 
     def trial_start(self) -> None:
         log.info("trialInit()")

@@ -39,6 +39,9 @@ GOAL = (10000.0, 0.0)
 class VanLifecycle(ControlSystemRescueVan):
     """The console lines the stock Roads control systems print in their lifecycle methods."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     def trial_start(self) -> None:
         log.info("trialInit()")
 

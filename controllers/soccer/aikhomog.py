@@ -59,6 +59,9 @@ _HALF_LENGTH = FIELD_LENGTH / 2
 class AIKHomoG(ControlSystem):
     """TeamBots' AIKHomoG: ball handler plus potential-field support, one code for all."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def configure(self) -> None:

@@ -54,6 +54,9 @@ def _spot_behind_ball(ball: Vec2, theirgoal: Vec2, distance: float) -> tuple[flo
 class BasicTeam(ControlSystem):
     """TeamBots' BasicTeam: fixed roles by player number, no state between steps."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def step(self) -> int:

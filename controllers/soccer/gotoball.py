@@ -13,6 +13,9 @@ from tbsim.kernel.control import OK, ControlSystem
 class GoToBall(ControlSystem):
     """Steer at the ball, full speed, kick whenever the ball is in the kicker."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def step(self) -> int:

@@ -85,6 +85,9 @@ def between(a: float, b: float, c: float) -> bool:
 class Kechze(ControlSystem):
     """TeamBots' Kechze. State between steps: the last ball and time, and the goalie average."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def configure(self) -> None:

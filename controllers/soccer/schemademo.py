@@ -56,6 +56,9 @@ def _weighted_sum(*terms: tuple[object, float]) -> v_StaticWeightedSum_va:
 class SchemaDemo(ControlSystem):
     """The Clay graph is built in :meth:`configure`; :meth:`step` evaluates its root."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def configure(self) -> None:

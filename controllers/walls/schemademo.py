@@ -44,6 +44,9 @@ AVOID_GAIN = 0.8
 class SchemaDemo(ControlSystemMFN150):
     """Avoid obstacles, wander a little and head for (10, 0)."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     mtggain = MTG_GAIN
     noisegain = NOISE_GAIN
     avoidgain = AVOID_GAIN

@@ -141,12 +141,26 @@ def make_kernel(args: argparse.Namespace, scene: Any = None) -> Any:
 
     if scene is None:
         scene = load_scene(args)
-    return api.make_kernel(
+    options = parse_sets(args.set)
+    kernel = api.make_kernel(
         scene,
         seed=args.seed,
         timeout=args.timeout,
         trials=args.trials,
         math=math_of(args),
-        options=parse_sets(args.set),
+        options=options,
         paths=args.path,
     )
+    check_scene_options(kernel.scene, kernel.registry, options, getattr(args, "strict", False))
+    return kernel
+
+
+def check_scene_options(scene: Any, registry: Any, options: dict[str, str], strict: bool) -> None:
+    """Warn (stderr) about option keys nothing reads; raise for values of the wrong type."""
+    from tbsim.commands._options import check_options
+    from tbsim.errors import raise_all
+
+    report = check_options(scene, registry, options, strict=strict)
+    for w in report.warnings:
+        print(w.format(), file=sys.stderr)
+    raise_all(report.errors)

@@ -1,10 +1,13 @@
-"""``tbsim check FILE... [--strict] [--json] [--path DIR] [--syntax-only]``: will these scenes run?
+"""``tbsim check FILE... [--strict] [--json] [--path DIR] [--set K=V] [--syntax-only]``: will these
+scenes run?
 
 One verdict per file: ``FILE: ok (N entities)`` followed by its warnings (indented), or its errors
 as ``FILE:LINE:COL: error: message`` with the line and a caret. Beyond parsing, every class name is
 resolved as ``tbsim run`` would (plugins, ``--path`` directories, the domain directory), and
 **every** class that cannot be loaded is reported at once, with the closest registered names;
-``--syntax-only`` stops after parsing. Exit 0 when every file passed, 2 otherwise. ``--json``
+then every ``dictionary`` key and ``--set`` value is checked against the options the scene's classes
+declare (a key nothing reads is a warning with a did-you-mean, an error with ``--strict``; a value
+of the wrong type is an error). ``--syntax-only`` stops after parsing. Exit 0 when every file passed, 2 otherwise. ``--json``
 prints the parsed models, or the errors, instead.
 """
 
@@ -15,8 +18,9 @@ import json
 import sys
 from typing import Any
 
-from tbsim.commands._common import add_json, add_path, add_reading, add_strict
+from tbsim.commands._common import add_json, add_path, add_reading, add_set, add_strict, parse_sets
 from tbsim.dsc import load
+from tbsim.dsc.model import warning_json
 from tbsim.errors import TbsimError, TbsimErrors
 
 
@@ -33,6 +37,8 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--syntax-only", action="store_true",
                         help="only parse; do not check that every class name can be loaded")
     add_path(parser)
+    add_set(parser, "an option every control system would see, checked like a dictionary entry"
+                    " (repeatable)")
     parser.set_defaults(func=run)
 
 
@@ -40,6 +46,7 @@ def run(args: argparse.Namespace) -> int:
     failed = 0
     results: list[dict[str, Any]] = []
     registry = None
+    sets = parse_sets(args.set)
     if not args.syntax_only:
         from tbsim.plugins import build_registry, make_plugin_manager
 
@@ -57,6 +64,13 @@ def run(args: argparse.Namespace) -> int:
                 from tbsim.kernel.loader import unresolved_classes
 
                 raise_all(unresolved_classes(scene, registry))
+                from tbsim.commands._options import check_options
+
+                report = check_options(scene, registry, sets, strict=args.strict)
+                raise_all(report.errors)
+                extra, note = report.warnings, report.note()
+            else:
+                extra, note = [], None
         except TbsimError as exc:
             failed += 1
             errors = exc.errors if isinstance(exc, TbsimErrors) else [exc]
@@ -69,16 +83,25 @@ def run(args: argparse.Namespace) -> int:
                 for e in errors:
                     print(e.format() if e.pos is not None else f"{name}: error: {e.message}")
             continue
+        warnings = sorted([*scene.warnings, *extra],
+                          key=lambda w: (w.pos is None, w.pos.line if w.pos else 0,
+                                         w.pos.col if w.pos else 0))
         if args.json:
-            results.append({"ok": True, **scene.to_json_dict()})
+            found = scene.to_json_dict()
+            found["warnings"] = [warning_json(w) for w in warnings]
+            if note:
+                found["note"] = note
+            results.append({"ok": True, **found})
             continue
         count = len(scene.entities)
         noun = "entity" if count == 1 else "entities"
-        warned = len(scene.warnings)
+        warned = len(warnings)
         suffix = f", {warned} warning{'s' if warned != 1 else ''}" if warned else ""
         print(f"{name}: ok ({count} {noun}{suffix})")
-        for warning in scene.warnings:
+        for warning in warnings:
             print(_indent(warning.format()))
+        if note:
+            print(_indent(note))
     if args.json:
         print(json.dumps(results if len(results) != 1 else results[0], indent=2))
     return 2 if failed else 0

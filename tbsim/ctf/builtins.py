@@ -15,6 +15,9 @@ from tbsim.plugins import hookimpl
 class IdleCapture(ControlSystemCapture):
     """The bare ``ControlSystemCapture``: every step returns OK and commands nothing."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]

@@ -63,6 +63,7 @@ class SceneBuilder:
         self.settings: dict[str, Any] = {}
         self.setting_positions: dict[str, SourcePos] = {}
         self.dictionary: dict[str, str] = {}
+        self.dictionary_positions: dict[str, SourcePos] = {}
         self.metadata: dict[str, str] = {}
         self.entities: list[ObjectEntity | LinearObjectEntity | RobotEntity] = []
         self.seed_statements: list[tuple[int, int]] = []
@@ -215,6 +216,7 @@ class SceneBuilder:
             warnings=tuple(warnings),
             seed_statements=tuple(self.seed_statements),
             setting_positions=tuple(self.setting_positions.items()),
+            dictionary_positions=tuple(self.dictionary_positions.items()),
             source_lines=tuple(self.source.text.split("\n")),
         )
 
@@ -468,6 +470,7 @@ class SceneBuilder:
         self.dictionary[key.value] = (
             string_value(value.value) if value.type == "STRING" else value.value
         )
+        self.dictionary_positions[key.value] = self.pos(keyword)
 
     # -- the UCM tournament fork -----------------------------------------------------------------
 

@@ -233,6 +233,8 @@ class Scene:
     seed_statements: tuple[tuple[int, int], ...] = field(default=())
     #: For each setting a statement set: (Settings field name, where that statement's keyword is).
     setting_positions: tuple[tuple[str, SourcePos], ...] = field(default=())
+    #: For each ``dictionary`` key: where the statement that set it (the last one) stands.
+    dictionary_positions: tuple[tuple[str, SourcePos], ...] = field(default=())
     #: The file's text as parsed (line ends normalised), one string per line, for error excerpts.
     source_lines: tuple[str, ...] = field(default=(), repr=False, compare=False)
 

@@ -56,9 +56,15 @@ ROBOTS = (SimpleN150Sim, MultiForageN150Sim)
 class IdleMFN150(ControlSystemMFN150):
     """The bare ``ControlSystemMFN150``: every step returns OK and commands nothing."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
 
 class IdleSN150(ControlSystemSN150):
     """The bare ``ControlSystemSN150``."""
+
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
 
 
 def _short(name: str) -> str:

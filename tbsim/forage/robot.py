@@ -56,6 +56,9 @@ HEADLESS_BOUNDS = (-1000.0, 1000.0, -1000.0, 1000.0)
 class SimpleN150Sim(N150Sensors, RobotCommon, CircularBody, SimulatedObject):
     """A Nomad 150 with a turret (``EDU.gatech.cc.is.abstractrobot.SimpleN150Sim``)."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     is_obstacle = True
     is_robot = True
     has_dynamics = True

@@ -13,6 +13,9 @@ from tbsim.plugins import hookimpl
 class IdleNetNode(ControlSystemNetNode):
     """The bare ``ControlSystemNetNode``: every step returns OK and sends nothing."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]

@@ -30,6 +30,9 @@ RADIUS = 0.5
 class NetNodeSim(RobotCommon, CircularBody, SimulatedObject):
     """A motionless network node (``EDU.cmu.cs.coral.abstractrobot.NetNodeSim``)."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     is_robot = True
     has_dynamics = True
     robot_kind = "NetNode"

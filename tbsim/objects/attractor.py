@@ -36,6 +36,9 @@ RED = 0xFF0000
 class AttractorSim(SimulatedObject):
     """A pushable, pickupable disc (``EDU.gatech.cc.is.simulation.AttractorSim``)."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     is_pushable = True
     is_pickupable = True
     java_name = "EDU.gatech.cc.is.simulation.AttractorSim"

@@ -173,6 +173,9 @@ class LineGeometry:
 class LinearObstacleSim(LineGeometry, SimulatedObject):
     """A wall segment (``EDU.cmu.cs.coral.simulation.LinearObstacleSim``)."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     is_obstacle = True
     java_name = "EDU.cmu.cs.coral.simulation.LinearObstacleSim"
     #: the first word of the wrong-arguments warning

@@ -10,6 +10,8 @@ from tbsim.objects.base import CircularBody, SimulatedObject
 
 
 class ObstacleSim(CircularBody, SimulatedObject):
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
     is_obstacle = True
     java_name = "EDU.gatech.cc.is.simulation.ObstacleSim"
 

@@ -22,6 +22,8 @@ from tbsim.objects.base import SimulatedObject
 
 
 class PolygonObstacleSim(SimulatedObject):
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
     is_obstacle = True
     java_name = "EDU.cmu.cs.coral.simulation.PolygonObstacleSim"
 

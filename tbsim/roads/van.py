@@ -57,6 +57,9 @@ BODY = ((2.0, 1.2), (2.4, 0.8), (2.4, -0.8), (2.0, -1.2), (-2.4, -1.2), (-2.4, 1
 class RescueVanSim(N150Sensors, RobotCommon, CircularBody, SimulatedObject):
     """A rescue van (``EDU.gatech.cc.is.abstractrobot.RescueVanSim``)."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     is_obstacle = True
     is_robot = True
     has_dynamics = True

@@ -28,7 +28,7 @@ from tbsim import jmath as jm
 from tbsim.errors import TbsimError
 from tbsim.scenarios.options import OptionReader
 from tbsim.scenarios.placement import launch_ball, place_ball, place_robot
-from tbsim.scenarios.referee import EpisodeReferee
+from tbsim.scenarios.referee import EpisodeReferee, referee_options
 from tbsim.soccer.ball import FIELD_X, GOAL_HALF_WIDTH
 
 if TYPE_CHECKING:
@@ -47,6 +47,23 @@ class InterceptionReferee(EpisodeReferee):
     DEFAULT_MAX_STEPS = 600
     DEFAULT_STEP_REWARD = -0.1
     WARMUP_STEPS = 1
+    #: the dictionary / --set options it reads (name, type, default, meaning, lo, hi)
+    declared_options = referee_options(DEFAULT_MAX_STEPS, DEFAULT_STEP_REWARD) + (
+        ("ball_x", "float", 0.30, "ball start x (m)", -1.3, 1.3),
+        ("ball_y", "float", 0.30, "ball start y (m)", -0.7, 0.7),
+        ("player_x", "float", -0.50, "player start x (m)", -1.3, 1.3),
+        ("player_y", "float", -0.30, "player start y (m)", -0.7, 0.7),
+        ("launch_speed", "float", 0.5, "ball launch speed (m/s)", 0.0),
+        ("launch_heading", "float", 180.0, "ball launch heading (degrees)"),
+        ("randomise_launch", "bool", False, "draw speed and heading per episode"),
+        ("launch_speed_min", "float", 0.3, "random launch: lowest speed (m/s)", 0.0),
+        ("launch_speed_max", "float", 0.5, "random launch: highest speed (m/s; >= the lowest)"),
+        ("launch_heading_spread", "float", 20.0, "random launch: heading spread (± degrees)", 0.0),
+        ("intercept_distance", "float", 0.08, "player-ball centre distance that intercepts (m)",
+         0.0),
+        ("reward_intercept", "float", 0.0, "reward of an interception"),
+        ("goal_walls", "bool", True, "the goal mouths act as walls"),
+    )
 
     def configure_scenario(self, options: OptionReader, world: "World") -> None:
         if not world.robots:

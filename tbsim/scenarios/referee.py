@@ -53,6 +53,20 @@ WAITING, WARMUP, PLAY, FINISHED = "waiting", "warmup", "play", "finished"
 _MASK64 = (1 << 64) - 1
 
 
+def referee_options(max_steps: int, step_reward: float) -> tuple[tuple[Any, ...], ...]:
+    """The options every episode referee reads (``declared_options`` rows: name, type, default,
+    meaning, lo, hi), with a scenario's own time cap and step reward as defaults."""
+    return (
+        ("episodes", "int", 0, "episodes to play (0: until the kernel's timeout)", 0),
+        ("first_episode", "int", 0, "index of the first episode (to resume a run)", 0),
+        ("decision_interval", "int", 1, "simulation steps per decision", 1),
+        ("max_steps", "int", max_steps, "decisions before an episode is truncated", 1),
+        ("reward_step", "float", step_reward, "reward of every step that ends nothing"),
+        ("stuck_reset", "bool", False, "keep SoccerBots' stuck-ball reset during episodes"),
+        ("shot_clock", "bool", False, "keep SoccerBots' 60 s shot clock during episodes"),
+    )
+
+
 def episode_seed(referee_seed: int, episode: int) -> int:
     """The one integer that fixes an episode's randomness (start state and ball kick noise)."""
     ss = np.random.SeedSequence([int(referee_seed) & _MASK64, int(episode)])

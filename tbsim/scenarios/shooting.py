@@ -28,7 +28,7 @@ import numpy as np
 from tbsim.errors import TbsimError
 from tbsim.scenarios.options import OptionReader
 from tbsim.scenarios.placement import ball_speed, place_ball, place_robot
-from tbsim.scenarios.referee import EpisodeReferee
+from tbsim.scenarios.referee import EpisodeReferee, referee_options
 from tbsim.soccer.robot import GOAL_X
 
 if TYPE_CHECKING:
@@ -46,6 +46,19 @@ class ShootingReferee(EpisodeReferee):
     scenario = "shooting"
     DEFAULT_MAX_STEPS = 200
     DEFAULT_STEP_REWARD = -1.0
+    #: the dictionary / --set options it reads (name, type, default, meaning, lo, hi)
+    declared_options = referee_options(DEFAULT_MAX_STEPS, DEFAULT_STEP_REWARD) + (
+        ("ball_distance_min", "float", 0.4, "nearest ball start in front of the goal line (m)", 0.05),
+        ("ball_distance_max", "float", 0.8, "farthest ball start (m; at least ball_distance_min)"),
+        ("ball_y_max", "float", 0.30, "ball start |y| limit (m)", 0.0, 0.7),
+        ("goalie_x", "float", 1.27, "goalie start |x| (m)", 0.0, 1.31),
+        ("goalie_y_max", "float", 0.20, "goalie start |y| limit (m)", 0.0, 0.7),
+        ("behind", "float", 0.08, "attacker start distance behind the ball (m)", 0.0),
+        ("touch_distance", "float", 0.08, "goalie-ball centre distance that is a save (m)", 0.0),
+        ("rest_speed", "float", 0.005, "ball speed below which a kicked ball has stopped (m/s)", 0.0),
+        ("reward_goal", "float", 100.0, "reward of a goal"),
+        ("reward_miss", "float", 0.0, "reward of every other episode end"),
+    )
 
     def configure_scenario(self, options: OptionReader, world: "World") -> None:
         if not world.robots:

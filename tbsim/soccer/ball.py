@@ -40,6 +40,9 @@ MAX_TRANSLATION = 0.50  # declared and unused by the original
 class GolfBallSim(CentreBody, SimulatedObject):
     """The plain ball (used by ``commdemo.dsc``); also the referee (``SocRef``)."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     is_pushable = True
     is_pickupable = True
     has_dynamics = True

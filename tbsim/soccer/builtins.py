@@ -39,6 +39,9 @@ def tbsim_register(register):  # type: ignore[no-untyped-def]
 class IdleControlSystem(ControlSystem):
     """The bare ``ControlSystemSS``: every step returns OK and commands nothing."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
 
 @hookimpl
 def tbsim_world_built(world, scene):  # type: ignore[no-untyped-def]

@@ -22,6 +22,8 @@ GOAL_BLUE = 0x0000FF
 
 
 class SocFieldSmallSim(SimulatedObject):
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
     java_name = "EDU.gatech.cc.is.simulation.SocFieldSmallSim"
 
     def closest_point(self, fx: float, fy: float) -> Vec2:

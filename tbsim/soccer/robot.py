@@ -49,6 +49,9 @@ def _zero_move_changes_bits(x: float, mvx: float, y: float, mvy: float) -> bool:
 class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
     """A RoboCup small-size soccer robot (``EDU.gatech.cc.is.abstractrobot.SocSmallSim``)."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     is_obstacle = True
     is_robot = True
     has_dynamics = True
