@@ -10,8 +10,15 @@ from tbsim.plugins import hookimpl
 
 from tbsim.controllers.soccer.aikhomog import AIKHomoG
 from tbsim.controllers.soccer.basicteam import BasicTeam
+from tbsim.controllers.soccer.brianteam import BrianTeam
+from tbsim.controllers.soccer.brispec import BriSpec
+from tbsim.controllers.soccer.commteam import CommTeam
+from tbsim.controllers.soccer.dteam import DTeam
 from tbsim.controllers.soccer.gotoball import GoToBall
+from tbsim.controllers.soccer.junteamheterog import JunTeamHeteroG
 from tbsim.controllers.soccer.kechze import Kechze
+from tbsim.controllers.soccer.loneforwardteamhomog import LoneForwardTeamHomoG
+from tbsim.controllers.soccer.mattihetero import MattiHetero
 from tbsim.controllers.soccer.schemademo import SchemaDemo
 
 #: .dsc name → control-system class, in the spec's priority order.
@@ -21,6 +28,21 @@ STOCK_TEAMS = {
     "SchemaDemo": SchemaDemo,
     "AIKHomoG": AIKHomoG,
     "Kechze": Kechze,
+    "BrianTeam": BrianTeam,
+    "BriSpec": BriSpec,
+    "JunTeamHeteroG": JunTeamHeteroG,
+    "CommTeam": CommTeam,
+    "DTeam": DTeam,
+    "MattiHetero": MattiHetero,
+    "LoneForwardTeamHomoG": LoneForwardTeamHomoG,
+}
+
+#: Other names a stock scene uses for a team: TeamBots' own commdemo.dsc names its two teams
+#: with a package the distribution's (package-less) classes do not have. An alias only applies
+#: once its team is in STOCK_TEAMS.
+STOCK_ALIASES = {
+    "BriSpec": ("JavaSoccer.teams.BriSpec",),
+    "CommTeam": ("JavaSoccer.teams.CommTeam",),
 }
 
 
@@ -28,4 +50,4 @@ STOCK_TEAMS = {
 def tbsim_register(register):  # type: ignore[no-untyped-def]
     """Register every stock team as a ``control`` factory."""
     for name, cls in STOCK_TEAMS.items():
-        register("control", name, cls)
+        register("control", name, cls, aliases=STOCK_ALIASES.get(name, ()))
