@@ -105,6 +105,9 @@ def _shared_init() -> dict:
 class BrianTeam(ControlSystem):
     """TeamBots' BrianTeam: no state between steps but the (unused) debug statics."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def configure(self) -> None:

@@ -50,6 +50,9 @@ def _closest_to(point: Vec2, objects: list[Vec2]) -> Vec2:
 class DTeam(ControlSystem):
     """TeamBots' DTeam: five fixed roles; the field side is a run-wide static."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def configure(self) -> None:

@@ -110,6 +110,9 @@ def _fresh_statics() -> dict:
 class JunTeamHeteroG(ControlSystem):
     """TeamBots' JunTeamHeteroG (the "dteam" strategy), with its static memory run-owned."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def configure(self) -> None:

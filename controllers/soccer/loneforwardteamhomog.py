@@ -30,6 +30,9 @@ RADIUS = 0.06
 class LoneForwardTeamHomoG(ControlSystem):
     """TeamBots' LoneForwardTeamHomoG: the player nearest the ball attacks, the rest defend."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def step(self) -> int:

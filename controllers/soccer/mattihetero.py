@@ -69,6 +69,9 @@ def distance(a: Vec2 | None, b: Vec2 | None) -> float:
 class MattiHetero(ControlSystem):
     """TeamBots' MattiHetero (see the module docstring)."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
     #: the display string the last _find_around_ball set (None: it set none)
     _around_label: str | None = None
