@@ -20,6 +20,7 @@ from tbsim.errors import TbsimError
 
 #: Sub-command modules under ``tbsim.commands``, in the order ``--help`` lists them.
 COMMANDS = (
+    "new",
     "check",
     "run",
     "snapshot",
