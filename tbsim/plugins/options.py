@@ -58,14 +58,14 @@ class Option:
         object.__setattr__(self, "choices", tuple(self.choices))
 
     def type_text(self) -> str:
-        """The type as the catalogue prints it: ``float in [0, 1]``, ``choice: a | b``."""
+        """The type as the catalogue prints it: ``float in [0, 1]``, ``choice: a, b``."""
         text = self.type
         if self.lo is not None or self.hi is not None:
             lo = "-inf" if self.lo is None else _num(self.lo)
             hi = "inf" if self.hi is None else _num(self.hi)
             text += f" in [{lo}, {hi}]"
         if self.choices:
-            text += ": " + " | ".join(self.choices)
+            text += ": " + ", ".join(self.choices)
         return text
 
     def default_text(self) -> str:
