@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import difflib
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
@@ -158,7 +158,3 @@ def did_you_mean(key: str, known: Iterable[str]) -> list[str]:
             close.insert(0, name)
     return close[:3]
 
-
-def readers_of(key: str, declarations: Sequence[tuple[str, Sequence[Option]]]) -> list[tuple[str, Option]]:
-    """Every (class name, option) of ``declarations`` that reads ``key``."""
-    return [(owner, o) for owner, opts in declarations for o in opts if o.name == key]
