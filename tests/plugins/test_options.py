@@ -79,6 +79,12 @@ def test_every_option_read_is_declared_with_its_type_and_default(scene, monkeypa
         assert option.default == default, (owner, key, option.default, default)
         if isinstance(lo, (int, float)) and key not in ("ball_distance_max", "launch_speed_max"):
             assert option.lo == lo and option.hi == hi, (owner, key)
+    # and the other way round: nothing is declared that the class does not read
+    for owner in {owner for owner, *_ in spy.reads}:
+        read = {key for o, key, *_ in spy.reads if o == owner}
+        declared = {o.name for o in declared_options(classes[owner]) or ()}
+        unread = {"alpha_per_weight"} if owner.startswith("Learning") else set()  # read if given
+        assert declared - read == unread, owner
 
 
 def test_param_box_reads_what_the_gains_demos_declare() -> None:
