@@ -5,10 +5,10 @@ One verdict per file: ``FILE: ok (N entities)`` followed by its warnings (indent
 as ``FILE:LINE:COL: error: message`` with the line and a caret. Beyond parsing, every class name is
 resolved as ``tbsim run`` would (plugins, ``--path`` directories, the domain directory), and
 **every** class that cannot be loaded is reported at once, with the closest registered names;
-then every ``dictionary`` key and ``--set`` value is checked against the options the scene's classes
-declare (a key nothing reads is a warning with a did-you-mean, an error with ``--strict``; a value
-of the wrong type is an error). ``--syntax-only`` stops after parsing. Exit 0 when every file passed, 2 otherwise. ``--json``
-prints the parsed models, or the errors, instead.
+then every ``dictionary`` key and ``--set`` value is checked against the options the scene's
+classes declare (a key nothing reads is a warning with a did-you-mean, an error with ``--strict``;
+a value of the wrong type is an error). ``--syntax-only`` stops after parsing. Exit 0 when every
+file passed, 2 otherwise. ``--json`` prints the parsed models, or the errors, instead.
 """
 
 from __future__ import annotations
