@@ -116,7 +116,7 @@ def test_check_names_every_unknown_class_at_its_line_with_a_suggestion(tmp_path,
     out = capsys.readouterr().out
     assert out.count(": error: ") == 3
     assert (f"{path}:3:19: error: unable to find control system class 'BasicTeem' (not registered by any "
-            "plugin, and not found on a --path directory); did you mean 'BasicTeam'? (also on line 4)") in out
+            "plugin, and not found on a --path directory); did you mean 'BasicTeam', 'BrianTeam'? (also on line 4)") in out
     assert f"{path}:5:19: error: unable to find control system class 'SchemaDemoo'" in out
     assert "did you mean 'SchemaDemo'" in out
     assert f"{path}:6:1: error: unable to find simulated object class 'NoSuchObstacle'" in out
