@@ -74,6 +74,9 @@ def _stop_near(spot: Vec2) -> float:
 class CDTeamHetero(ControlSystem):
     """TeamBots' CDTeamHetero: the closest player attacks, the others hold role points."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def step(self) -> int:

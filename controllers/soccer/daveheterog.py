@@ -43,6 +43,9 @@ GOALIE_Y_LIMIT = 0.27
 class DaveHeteroG(ControlSystem):
     """TeamBots' DaveHeteroG (no state between steps but the wander stream)."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def configure(self) -> None:

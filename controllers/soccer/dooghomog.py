@@ -47,6 +47,9 @@ class DoogHomoG(ControlSystem):
     """TeamBots' DoogHomoG. State between steps: my and the ball's last position, the stuck
     counter and the kick flag."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
     team_name = "DoogHomoG"
     #: steps without moving before the random escape heading

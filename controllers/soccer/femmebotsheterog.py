@@ -65,6 +65,9 @@ def _from_minus(a: Vec2, b: Vec2) -> Vec2:
 class FemmeBotsHeteroG(ControlSystem):
     """TeamBots' FemmeBotsHeteroG: five roles by player number, one persistent heading vector."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def configure(self) -> None:

@@ -111,6 +111,9 @@ def _in_the_way(v: Vec2, course: float) -> bool:
 class PermHomoG(ControlSystem):
     """TeamBots' PermHomoG: every robot re-solves the five-post assignment each step."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def step(self) -> int:

@@ -72,6 +72,9 @@ def display_text(state: int) -> str:
 class SchemaNewHetero(ControlSystem):
     """The Clay graph is built in :meth:`configure`; :meth:`step` evaluates its root."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def configure(self) -> None:

@@ -39,6 +39,9 @@ def _spot_behind_ball(ball: Vec2, theirgoal: Vec2, distance: float) -> Vec2:
 class SibHeteroG(ControlSystem):
     """TeamBots' SibHeteroG: BasicTeam's roles with a cherry picker and a careful kicker."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     robot_kind = "SocSmall"
 
     def step(self) -> int:
