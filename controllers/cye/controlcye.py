@@ -18,6 +18,9 @@ PI = 3.141592653589793
 class ControlCye(ControlSystemCye):
     """Square-ish loops at a tenth of full speed."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     def configure(self) -> None:
         self.heading = 0.0
         self.speed = 0.0

@@ -45,6 +45,9 @@ MIN_SPEED = 0.25
 class GoToBall(ControlSystemCye):
     """Wander, find the ball, swirl behind it and push it towards the east goal."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     def _random_point(self) -> tuple[float, float]:
         r = self.random
         x = r.next_double() * 9.0 - 4.5

@@ -55,6 +55,9 @@ def _jsqrt(x: float) -> float:
 class CyeBallSim(SimulatedObject):
     """A rolling soccer ball for Cye robots (``CyeBallSim``)."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     is_pushable = True
     is_pickupable = True
     has_dynamics = True

@@ -28,3 +28,6 @@ class ControlSystemCye(ControlSystem):
 
 class IdleCye(ControlSystemCye):
     """The bare ``ControlSystemCye``: every step returns OK and commands nothing."""
+
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()

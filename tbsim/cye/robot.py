@@ -71,6 +71,9 @@ def _wrap_pi(a: float) -> float:
 class SimpleCyeSim(CyeSensors, RobotCommon, SimulatedObject):
     """A simulated Cye (``EDU.cmu.cs.coral.abstractrobot.SimpleCyeSim``)."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     is_obstacle = True
     is_robot = True
     has_dynamics = True
