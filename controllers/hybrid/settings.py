@@ -100,3 +100,52 @@ def read_hybrid_settings(options: dict[str, Any], east: bool) -> HybridSettings:
         defenders=o.int("hybrid_defenders", 2, lo=0, hi=4),
         role_policy=o.choice("hybrid_role_policy", "rules", {"rules": "rules", "sarsa": "sarsa"}),
     )
+
+
+def _base_options() -> tuple[Any, ...]:
+    from tbsim.plugins.options import Option
+
+    return (
+        Option("skills", "choice", "learned", "learned skills or their scripted fallbacks",
+               choices=("learned", "scripted")),
+        Option("learned_shooter", "bool", True, "with skills=learned: false plays the scripted kick"),
+        Option("learned_interceptor", "bool", True,
+               "with skills=learned: false plays the scripted chase"),
+        Option("shooter_weights", "text", None, "shooting learner .npz (default: packaged)"),
+        Option("interceptor_weights", "text", None, "interception learner .npz (default: packaged)"),
+        Option("unseen", "choice", "scripted", "action in a state training never visited",
+               choices=("scripted", "greedy")),
+        Option("goalie", "choice", "fixed", "player 0 keeps goal, or the robot nearest it",
+               choices=("fixed", "nearest")),
+        Option("shoot_range", "float", 1.0, "ball → goal distance under which it shoots (m)",
+               lo=0.0),
+        Option("intercept_speed", "float", 0.05, "ball speed above which it intercepts (m/s)",
+               lo=0.0),
+        Option("intercept_near", "float", 0.20, "... unless the ball is nearer than this (m)",
+               lo=0.0),
+        Option("defenders", "int", 2, "field players kept in defence", lo=0, hi=4),
+        Option("role_policy", "choice", "rules", "rules, or the cooperative Sarsa(λ) learner",
+               choices=("rules", "sarsa")),
+        Option("role_interval", "int", 20, "steps per role-policy decision", lo=1),
+        Option("role_alpha", "float", 0.1, "role learner α (summed over tilings)", lo=0.0),
+        Option("role_gamma", "float", 0.95, "role learner γ per decision", lo=0.0, hi=1.0),
+        Option("role_lambda", "float", 0.9, "role learner λ", lo=0.0, hi=1.0),
+        Option("role_epsilon", "float", 0.1, "role learner ε", lo=0.0, hi=1.0),
+        Option("role_tilings", "int", 8, "role learner tilings", lo=1, hi=64),
+        Option("role_learning", "bool", True, "false: greedy, no updates"),
+        Option("role_load", "text", None, "role learner .npz to start from"),
+        Option("role_save", "text", None, "role learner .npz written at each trial's end"),
+    )
+
+
+def declared_hybrid_options() -> tuple[Any, ...]:
+    """Every key HybridTeam reads: ``hybrid_X`` and its one-side forms ``hybrid_west_X`` /
+    ``hybrid_east_X``."""
+    import dataclasses
+
+    out = []
+    for prefix, note in (("hybrid_", ""), ("hybrid_west_", " (West only)"),
+                         ("hybrid_east_", " (East only)")):
+        for o in _base_options():
+            out.append(dataclasses.replace(o, name=prefix + o.name, help=o.help + note))
+    return tuple(out)

@@ -15,7 +15,11 @@ from tbsim.kernel.control import OK, ControlSystem
 from tbsim.soccer.robot import GOAL_X
 
 from tbsim.controllers.hybrid.board import Report, TeamBoard, board_of
-from tbsim.controllers.hybrid.settings import HybridSettings, read_hybrid_settings
+from tbsim.controllers.hybrid.settings import (
+    HybridSettings,
+    declared_hybrid_options,
+    read_hybrid_settings,
+)
 from tbsim.controllers.hybrid.skills import Skills, drive_to, kick_if_forward, load_skill
 from tbsim.controllers.learning.shooter import aim_and_kick
 
@@ -34,6 +38,7 @@ class HybridTeam(ControlSystem):
     """One robot of a team whose roles come from a team-level deliberation (Fig. 4(b))."""
 
     robot_kind = "SocSmall"
+    declared_options = declared_hybrid_options()
 
     def configure(self) -> None:
         r = self.robot
