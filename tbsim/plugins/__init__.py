@@ -47,6 +47,7 @@ BUILTIN_PLUGINS = (
     "tbsim.controllers.network.stock",
     "tbsim.controllers.cye.stock",
     "tbsim.controllers.learning.plugin",
+    "tbsim.controllers.hybrid.plugin",
 )
 
 __all__ = [
