@@ -33,7 +33,7 @@ from tbsim.forage.sensors import (
     N150Sensors,
     reach_box,
 )
-from tbsim.geometry.units import PI, PI2, best_turn_rad, clip_rad
+from tbsim.geometry.units import PI, PI2, best_turn_rad, clip_heading, clip_rad
 from tbsim.geometry.vec2 import Vec2
 from tbsim.objects.base import CircularBody, SimulatedObject
 from tbsim.objects.robot import RobotCommon
@@ -246,7 +246,7 @@ class SimpleN150Sim(N150Sensors, RobotCommon, CircularBody, SimulatedObject):
     # -- motion actuators --------------------------------------------------------------------
     def set_steer_heading(self, t: int, heading: float) -> None:
         """Turn towards ``heading``; a turn of more than π/2 drives in reverse instead."""
-        desired = clip_rad(heading)
+        desired = clip_heading(heading)
         if abs(best_turn_rad(self.st, desired)) > HALF_PI:
             self.in_reverse = True
             desired = clip_rad(desired + PI)
@@ -256,7 +256,7 @@ class SimpleN150Sim(N150Sensors, RobotCommon, CircularBody, SimulatedObject):
 
     def reset_steer_heading(self, heading: float) -> None:
         """Set the body heading at once (the opposite one while reversing)."""
-        h = clip_rad(heading)
+        h = clip_heading(heading)
         if self.in_reverse:
             h = clip_rad(h + PI)
         self._sett_steer(h)

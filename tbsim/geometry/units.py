@@ -3,18 +3,72 @@
 They are written as the original's loops, not with ``%``: the loops round at every pass, keep
 ``-0.0``, let NaN through, and ``clip_rad`` can return exactly 2π for a tiny negative input. Teams
 and physics depend on those bits.
+
+The loops are bounded: an angle of magnitude ``REDUCE_FROM`` or more is first brought down by
+:func:`reduce_loop`, which gives the bits the loop would give in a number of passes that grows
+with the angle's exponent, not its size. Where the loop would never end (±inf, or once 2π is less
+than half a unit in the last place, |a| >= 2**56 for radians) it raises :class:`AngleError`, a
+ValueError, instead of hanging as TeamBots does.
 """
 
 from __future__ import annotations
+
+from math import frexp, ldexp
 
 PI = 3.141592653589793
 PI2 = 2.0 * PI
 #: The single-precision literal 99999999999999 widened to double.
 HUGE = 100000000376832.0
+#: Angles at least this large (radians) are reduced by :func:`reduce_loop` before the loop.
+REDUCE_FROM = 64.0
+#: The same for degrees.
+REDUCE_FROM_DEG = 4096.0
+
+
+class AngleError(ValueError):
+    """An angle whose TeamBots normalising loop would never end (infinite or too large)."""
+
+
+def reduce_loop(a: float, period: float, bound: float) -> float:
+    """What ``while a >= bound: a -= period`` (or, for a negative ``a``, ``while a <= -bound:
+    a += period``) leaves, computed exactly but without one pass per period.
+
+    Within one binade [2**e, 2**(e+1)) every double is a multiple of its ulp ``u``, and
+    ``a - period`` rounds (ties to even) to ``a - s*u`` with one step ``s`` for the whole binade
+    (a tie case settles on its step after one pass). So three real passes measure ``s``, and the
+    passes that keep ``a`` at least two steps inside the binade are taken at once. ``bound`` must
+    be at least 4 periods. NaN is returned as it is; :class:`AngleError` if the loop never ends.
+    """
+    if a != a:
+        return a
+    if a < 0.0:
+        return -_reduce_positive(-a, period, bound, "+")
+    return _reduce_positive(a, period, bound, "-")
+
+
+def _reduce_positive(a: float, period: float, bound: float, sign: str) -> float:
+    while a >= bound:
+        a1 = a - period
+        a2 = a1 - period
+        a3 = a2 - period
+        step = a2 - a3
+        if not step > 0.0 or a1 == a:
+            raise AngleError(
+                f"angle {'-' if sign == '+' else ''}{a!r}: TeamBots' normalising loop"
+                f" (repeated {sign}{period:g}) would never end"
+            )
+        mant, exp = frexp(a3)
+        units = int(ldexp(mant, 53))  # a3 in ulps of its binade; the binade starts at 2**52 ulps
+        s = int(ldexp(step, 53 - exp))
+        n = (units - (1 << 52)) // s - 2
+        a = a3 - ldexp(float(n * s), exp - 53) if n > 0 else a3
+    return a
 
 
 def clip_rad(a: float) -> float:
     """Normalise to [0, 2π) by repeated ±2π (the result can be exactly 2π; NaN passes)."""
+    if not -REDUCE_FROM < a < REDUCE_FROM:
+        a = reduce_loop(a, PI2, REDUCE_FROM)
     while a >= PI2:
         a -= PI2
     while a < 0.0:
@@ -22,8 +76,18 @@ def clip_rad(a: float) -> float:
     return a
 
 
+def clip_heading(a: float) -> float:
+    """:func:`clip_rad` for a heading a control system asks for: NaN is refused (AngleError), as
+    are the angles whose loop never ends, instead of steering a robot to nowhere."""
+    if a != a:
+        raise AngleError("heading NaN: a robot cannot steer to a heading that is not a number")
+    return clip_rad(a)
+
+
 def clip_deg(d: float) -> float:
     """Normalise degrees to [0, 360) by repeated ±360."""
+    if not -REDUCE_FROM_DEG < d < REDUCE_FROM_DEG:
+        d = reduce_loop(d, 360.0, REDUCE_FROM_DEG)
     while d >= 360.0:
         d -= 360.0
     while d < 0.0:
@@ -33,6 +97,10 @@ def clip_deg(d: float) -> float:
 
 def best_turn_rad(start: float, finish: float) -> float:
     """The signed smallest turn from ``start`` to ``finish``, in [−π, π]."""
+    if not -REDUCE_FROM < start < REDUCE_FROM:
+        start = reduce_loop(start, PI2, REDUCE_FROM)
+    if not -REDUCE_FROM < finish < REDUCE_FROM:
+        finish = reduce_loop(finish, PI2, REDUCE_FROM)
     while start >= PI2:
         start -= PI2
     while start < 0.0:

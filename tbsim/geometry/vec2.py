@@ -18,6 +18,7 @@ from __future__ import annotations
 from math import sqrt
 
 from tbsim import jmath as jm
+from tbsim.geometry.units import REDUCE_FROM, reduce_loop
 
 PI = 3.141592653589793
 PI2 = 2.0 * PI
@@ -87,6 +88,8 @@ class Vec2:
             self.t = jm.atan2(y, x)
 
     def sett(self, t: float) -> None:
+        if not -REDUCE_FROM < t < REDUCE_FROM:  # bounded: see units.reduce_loop
+            t = reduce_loop(t, PI2, REDUCE_FROM)
         while t > PI2:
             t -= PI2
         while t < 0.0:

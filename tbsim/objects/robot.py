@@ -57,11 +57,14 @@ class RobotCommon:
 
     # -- speed -------------------------------------------------------------------------------
     def set_speed(self, t: int, speed: float) -> None:
-        """Speed as a fraction of the base speed, clipped to [0, 1] (no reverse; NaN passes)."""
+        """Speed as a fraction of the base speed, clipped to [0, 1] (no reverse). NaN is refused
+        (ValueError): TeamBots lets it through and the robot leaves the field silently."""
         if speed > 1.0:
             speed = 1.0
         elif speed < 0.0:
             speed = 0.0
+        elif speed != speed:
+            raise ValueError("speed NaN: a robot cannot move at a speed that is not a number")
         self.desired_speed = speed
 
     def set_base_speed(self, speed: float) -> None:

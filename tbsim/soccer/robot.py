@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING
 
 from tbsim import jmath as jm
 from tbsim.communication import Transceiver
-from tbsim.geometry.units import PI, PI2, clip_rad
+from tbsim.geometry.units import PI, PI2, clip_heading
 from tbsim.geometry.vec2 import Vec2
 from tbsim.objects.base import CircularBody, SimulatedObject
 from tbsim.objects.robot import RobotCommon
@@ -260,11 +260,11 @@ class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
     # -- actuators -------------------------------------------------------------------------
     def set_steer_heading(self, t: int, heading: float) -> None:
         """Turn towards ``heading`` (radians, global) at most MAX_STEER rad/s."""
-        self.desired_heading = clip_rad(heading)
+        self.desired_heading = clip_heading(heading)
 
     def reset_steer_heading(self, heading: float) -> None:
         """Set the heading at once (no rate limit)."""
-        self._sett_steer(clip_rad(heading))
+        self._sett_steer(clip_heading(heading))
         self._steer_synced = True
 
     def kick(self, t: int) -> None:
