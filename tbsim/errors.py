@@ -23,6 +23,15 @@ class SourcePos:
         return f"{self.file}:{self.line}:{self.col}"
 
 
+def exception_text(exc: BaseException) -> str:
+    """``str(exc)`` for a report, even when a plugin's exception cannot be turned into text."""
+    try:
+        text = str(exc)
+    except Exception as inner:  # the report must not fail with the plugin
+        return f"<str() of this {type(exc).__name__} raised {type(inner).__name__}>"
+    return text if isinstance(text, str) else repr(text)
+
+
 def _excerpt(source_line: str | None, col: int) -> str:
     if source_line is None:
         return ""

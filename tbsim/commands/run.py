@@ -32,10 +32,22 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--fps", type=float, metavar="F",
                    help="frames per second of the recording (default: real time)")
     p.add_argument("--gui", action="store_true", help="watch the run in the viewer window")
+    p.add_argument("--wall-limit", type=float, metavar="S",
+                   help="stop the run (exit status 1) if it takes longer than S seconds of wall time")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    from tbsim.commands._wall import check_wall_limit, wall_limit
+
+    check_wall_limit(args.wall_limit)
+    if args.wall_limit is not None and args.gui:
+        raise TbsimError("--wall-limit applies to headless runs, not to --gui")
+    with wall_limit(args.wall_limit):
+        return _run(args)
+
+
+def _run(args: argparse.Namespace) -> int:
     if args.every < 1:
         raise TbsimError(f"--every {args.every}: the frame interval must be at least 1 step")
     if sum(bool(x) for x in (args.frames, args.record, args.gui)) > 1:

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any
 from tbsim import jmath
 from tbsim.errors import TbsimError
 from tbsim.kernel.context import RunContext
-from tbsim.kernel.control import DONE
+from tbsim.kernel.control import DONE, ERROR, OK
 from tbsim.kernel.loader import build_world, controller_error
 from tbsim.kernel.results import RunResult, TrialResult
 from tbsim.kernel.world import World
@@ -27,6 +27,21 @@ if TYPE_CHECKING:
 
 #: The math mode used when none is asked for (see README, "Exact and fast math").
 DEFAULT_MATH = "exact"
+
+
+class BadStepStatus(ValueError):
+    """A control system's step() returned something other than OK, ERROR or DONE."""
+
+    def __init__(self, status: object) -> None:
+        super().__init__(f"step() returned {_short_repr(status)}; it must return OK (0), ERROR (1) or DONE (2)")
+
+
+def _short_repr(value: object) -> str:
+    try:
+        text = repr(value)
+    except Exception:  # a team's object whose repr fails
+        text = f"<a {type(value).__name__}>"
+    return text if len(text) <= 60 else text[:57] + "..."
 
 
 class Kernel:
@@ -158,7 +173,7 @@ class Kernel:
     def _call(self, c: Any, method: str) -> Any:
         try:
             return getattr(c, method)()
-        except Exception as exc:
+        except (Exception, SystemExit) as exc:  # a team's sys.exit() is its failure, not tbsim's exit
             raise self._controller_error(c, exc, method) from exc
 
     def _controller_error(self, c: Any, exc: BaseException, where: str) -> TbsimError:
@@ -189,8 +204,11 @@ class Kernel:
                 world.sim_time = t
                 done = True
                 for c in ctrls:
-                    if c.step() != DONE:
+                    status = c.step()
+                    if status != DONE:
                         done = False
+                        if status != OK and status != ERROR:
+                            raise BadStepStatus(status)
                 c = None
                 for o in movers:
                     o.step(dt, world)
@@ -208,7 +226,7 @@ class Kernel:
                 t += dt
         except TbsimError:
             raise
-        except Exception as exc:
+        except (Exception, SystemExit) as exc:
             self.steps = steps
             self.sim_time = t
             self._t_next = t + dt

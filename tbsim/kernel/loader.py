@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from tbsim.dsc.model import MAX_ENTITIES, entity_seeds
-from tbsim.errors import SourcePos, TbsimError, raise_all
+from tbsim.errors import SourcePos, TbsimError, exception_text, raise_all
 from tbsim.kernel.context import RunContext
 from tbsim.kernel.control import ControlSystem
 from tbsim.kernel.world import TBDictionary, World
@@ -56,7 +56,7 @@ def controller_error(
     """The error for a control system that raised in ``where()`` (``at``: when, if stepping)."""
     return ControllerError(
         f"control system {e.control_class} of robot {robot_id} raised "
-        f"{type(exc).__name__} in {where}(){at}: {exc}",
+        f"{type(exc).__name__} in {where}(){at}: {exception_text(exc)}",
         e.control_pos,
         team_traceback(exc),
     )
@@ -119,7 +119,7 @@ def build_world(
             controller.options = dict(ctl_options)
             try:
                 controller.init()
-            except Exception as exc:
+            except (Exception, SystemExit) as exc:
                 raise controller_error(e, ident, exc, "init") from exc
             world.objects.append(robot)
             world.robots.append(robot)
@@ -161,7 +161,7 @@ def build_world(
     for controller, e in robot_lines:
         try:
             controller.configure()
-        except Exception as exc:
+        except (Exception, SystemExit) as exc:
             raise controller_error(e, controller.robot.id, exc, "configure") from exc
     return world, next_seed
 
