@@ -32,11 +32,36 @@ def exception_text(exc: BaseException) -> str:
     return text if isinstance(text, str) else repr(text)
 
 
+#: An excerpt longer than this many characters is cut to a window around the column.
+EXCERPT_WIDTH = 100
+
+
+def display_text(text: str) -> str:
+    """Text read as Latin-1 (as TeamBots reads bytes) shown as UTF-8 when it is valid UTF-8, so
+    that a name written in UTF-8 is not shown as mojibake."""
+    if text.isascii():
+        return text
+    try:
+        return text.encode("latin-1").decode("utf-8")
+    except (UnicodeEncodeError, UnicodeDecodeError):
+        return text
+
+
 def _excerpt(source_line: str | None, col: int) -> str:
     if source_line is None:
         return ""
-    text = source_line.rstrip("\r\n").expandtabs(1)
-    return f"\n  {text}\n  {' ' * max(col - 1, 0)}^"
+    raw = source_line.rstrip("\r\n")
+    text = display_text(raw.expandtabs(1))
+    at = max(col - 1, 0)
+    if text is not raw and not raw.isascii():  # the caret counts the characters shown
+        at = len(display_text(raw[:at].expandtabs(1)))
+    text = "".join(ch if ch.isprintable() else " " for ch in text)
+    if len(text) > EXCERPT_WIDTH:
+        start = max(0, min(at - EXCERPT_WIDTH // 2, len(text) - EXCERPT_WIDTH))
+        text = ("..." if start else "") + text[start : start + EXCERPT_WIDTH] + (
+            "..." if start + EXCERPT_WIDTH < len(text) else "")
+        at = at - start + (3 if start else 0)
+    return f"\n  {text}\n  {' ' * at}^"
 
 
 class TbsimError(Exception):
@@ -53,7 +78,7 @@ class TbsimError(Exception):
     def format(self) -> str:
         where = f"{self.pos}: " if self.pos else ""
         col = self.pos.col if self.pos else 0
-        return f"{where}error: {self.message}{_excerpt(self.source_line, col)}"
+        return f"{where}error: {display_text(self.message)}{_excerpt(self.source_line, col)}"
 
     def __str__(self) -> str:
         return self.format()
@@ -94,7 +119,7 @@ class TbsimWarning:
     def format(self) -> str:
         where = f"{self.pos}: " if self.pos else ""
         col = self.pos.col if self.pos else 0
-        return f"{where}warning: {self.message}{_excerpt(self.source_line, col)}"
+        return f"{where}warning: {display_text(self.message)}{_excerpt(self.source_line, col)}"
 
     def __str__(self) -> str:
         return self.format()

@@ -176,6 +176,7 @@ class SceneBuilder:
         if items and all(item.data == "unknown_word" for item in items):
             first = items[0].children[0]
             line = (self.source.line_text(self.pos(first).line) or "").strip()
+            line = line if len(line) <= 60 else line[:57] + "..."
             raise self.error(
                 "looks like a tournament team list, not a scene: it has no directive (bounds,"
                 f" object, robot, ...), only names, e.g. {line!r}",

@@ -29,6 +29,15 @@ _ESCAPES = {"a": "\x07", "b": "\b", "f": "\f", "n": "\n", "r": "\r", "t": "\t", 
 #: without its rule for a '-' that no digit or '.' follows).
 ORDINARY_CHARS = "!#$%&()*+,:;<=>?@`{|}~\x7f-\x9f"
 
+# A run of one-character punctuation tokens other than '$' (which may start a placeholder): pass 1
+# drops each of them, so a run is blanked in one edit (a 1 MB line of punctuation stays linear).
+_ORDINARY_RUN = re.compile(r"(?:[!#%&()*+,:;<=>?@`{|}~\x7f-\x9f]|-(?![0-9.]))+")
+
+#: The most characters macro expansion may add to a file's text (documented in docs/limits.md):
+#: each use of a macro pastes its value, so a long value used many times would otherwise grow
+#: the text (and pass 2's time and memory) as the product of the two.
+MAX_EXPANSION_GROWTH = 1 << 20
+
 # Files that mention none of these are handled line by line (the fast path below).
 _NEEDS_FULL_SCAN = re.compile(r"(?i:define)|dictionary|/\*")
 # A line whose live part (before any '/') holds a quote or a token pass 1 drops. Conservative:
@@ -115,6 +124,7 @@ class _Pass1:
         self.macros: dict[str, str] = {}
         self.placeholders: list[Placeholder] = []
         self.warnings: list[tuple[int, str]] = []
+        self.growth = 0  # characters macro expansion added so far
         self._placeholder = re.compile(r"\$(" + word_pattern().pattern + r")\$")
 
     # -- scanning -------------------------------------------------------------------------------
@@ -151,7 +161,11 @@ class _Pass1:
                 elif word == "dictionary":
                     end = self.dictionary(pos, end)
                 elif macros and word in macros:
-                    edits.append((pos, end, macros[word] + " "))
+                    value = macros[word]
+                    self.growth += len(value) + 1 - len(word)
+                    if self.growth > MAX_EXPANSION_GROWTH:
+                        self.too_much_expansion(word, pos)
+                    edits.append((pos, end, value + " "))
             elif kind == "NEWLINE":
                 if stop_at_line_end:
                     return end
@@ -161,7 +175,11 @@ class _Pass1:
             elif kind == "SQ_STRING":
                 edits.append((pos, end, _blank(text[pos:end])))
             elif kind == "ORDINARY":
-                self.ordinary(pos)
+                if text[pos] == "$":
+                    self.ordinary(pos)
+                else:
+                    end = _ORDINARY_RUN.match(text, pos).end()  # type: ignore[union-attr]
+                    edits.append((pos, end, " " * (end - pos)))
             elif kind == "COMMENT" and text.startswith("/*", pos):
                 end = self.block_comment(pos, end)
             pos = end
@@ -258,7 +276,12 @@ class _Pass1:
                 )
             token = text[t_start:t_end]
             if kind == "WORD":
-                values.append(self.macros.get(token, token))
+                value = self.macros.get(token, token)
+                if value is not token:
+                    self.growth += len(value) - len(token)
+                    if self.growth > MAX_EXPANSION_GROWTH:
+                        self.too_much_expansion(token, t_start)
+                values.append(value)
             elif kind == "NUMBER":
                 values.append(java_double_text(accumulate(token)))
             elif kind in ("STRING", "SQ_STRING"):
@@ -273,6 +296,14 @@ class _Pass1:
             at = t_end
         self.edits.append((start, t_start, f'dictionary {key} "{" ".join(values)}"'))
         return t_start
+
+    def too_much_expansion(self, word: str, pos: int) -> None:
+        raise PreprocessError(
+            f"macro expansion would make the text more than {MAX_EXPANSION_GROWTH:,} characters"
+            f" longer (here, at a use of {word!r}); tbsim's limit on expansion (docs/limits.md)"
+            " keeps reading time linear in the file's size",
+            pos,
+        )
 
     def _placeholder_in(self, pos: int) -> None:
         """A template placeholder where define/dictionary wanted a token: report that instead."""

@@ -9,13 +9,14 @@ from __future__ import annotations
 
 import gc
 import os
+import stat
 from collections.abc import Iterator
 from contextlib import contextmanager
 
 from lark import Token, Tree
 from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
-from tbsim.errors import TbsimError
+from tbsim.errors import SourcePos, TbsimError
 
 from .builder import SceneBuilder, describe_token
 from .directives import ARGUMENTS, KIND_TEXT, argument, describe_argument
@@ -185,23 +186,62 @@ def load(
     block_comments: bool = False,
     skip_extra_args: bool = False,
 ) -> Scene:
-    """Read and parse a .dsc file. Any byte sequence decodes (Latin-1); binary files are refused."""
+    """Read and parse a .dsc file. Any byte sequence decodes (Latin-1); binary files, files that
+    are not regular files (devices, FIFOs) and files over :data:`MAX_FILE_BYTES` are refused."""
     name = os.fspath(path)
-    if not os.path.exists(name):
-        raise TbsimError(f"file not found: {name}")
-    if os.path.isdir(name):
-        raise TbsimError(f"{name} is a directory, not a .dsc file")
-    try:
-        with open(name, "rb") as handle:
-            data = handle.read()
-    except OSError as exc:
-        raise TbsimError(f"error trying to load {name}: {exc.strerror or exc}") from None
-    if b"\x00" in data:
-        raise TbsimError(f"{name} is a binary file (it contains NUL bytes), not a .dsc description")
+    data = read_description(name)
     return parse_text(
         data.decode("latin-1"),
         name,
         strict=strict,
         block_comments=block_comments,
         skip_extra_args=skip_extra_args,
+    )
+
+
+#: The largest .dsc file tbsim reads (bytes; documented in docs/limits.md). The biggest stock or
+#: corpus file is far below it; reading time is linear in the size up to here.
+MAX_FILE_BYTES = 16 << 20
+
+
+def read_description(name: str) -> bytes:
+    """The bytes of a .dsc file, after the checks that keep reading bounded (see :func:`load`)."""
+    try:
+        info = os.stat(name)
+    except FileNotFoundError:
+        raise TbsimError(f"file not found: {name}") from None
+    except OSError as exc:
+        raise TbsimError(f"error trying to load {name}: {exc.strerror or exc}") from None
+    if stat.S_ISDIR(info.st_mode):
+        raise TbsimError(f"{name} is a directory, not a .dsc file")
+    if not stat.S_ISREG(info.st_mode):
+        kind = "a FIFO" if stat.S_ISFIFO(info.st_mode) else (
+            "a device" if stat.S_ISCHR(info.st_mode) or stat.S_ISBLK(info.st_mode) else "not a file")
+        raise TbsimError(
+            f"{name} is {kind}, not a regular file: tbsim reads .dsc descriptions from regular"
+            " files only (a FIFO could block and a device could be endless)"
+        )
+    if info.st_size > MAX_FILE_BYTES:
+        raise _too_big(name, info.st_size)
+    try:
+        with open(name, "rb") as handle:
+            data = handle.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise TbsimError(f"error trying to load {name}: {exc.strerror or exc}") from None
+    if len(data) > MAX_FILE_BYTES:  # it grew since stat
+        raise _too_big(name, len(data))
+    nul = data.find(b"\x00")
+    if nul >= 0:
+        line = data.count(b"\n", 0, nul) + 1
+        col = nul - (data.rfind(b"\n", 0, nul) + 1) + 1
+        raise TbsimError(
+            "a NUL byte: this is a binary file, not a .dsc description", SourcePos(name, line, col)
+        )
+    return data
+
+
+def _too_big(name: str, size: int) -> TbsimError:
+    return TbsimError(
+        f"{name} is {size:,} bytes: tbsim reads .dsc files of at most {MAX_FILE_BYTES:,} bytes"
+        " (docs/limits.md)"
     )

@@ -61,7 +61,7 @@ def test_errors_and_bad_paths_each_get_a_verdict(files, capsys) -> None:
     assert f"{files['good']}: ok" in out
     assert f"{files['bad']}:2:1: error: robot: argument 8 (visionclass) is missing" in out
     assert "looks like a tournament team list, not a scene" in out
-    assert f"{files['binary']}: error: {files['binary']} is a binary file" in out
+    assert f"{files['binary']}:1:5: error: a NUL byte: this is a binary file" in out
     assert f"{files['dir']}: error: {files['dir']} is a directory" in out
     assert f"{files['missing']}: error: file not found" in out
     assert "Traceback" not in out
