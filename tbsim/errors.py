@@ -84,6 +84,16 @@ class TbsimError(Exception):
         return self.format()
 
 
+class OptionError(TbsimError):
+    """A bad option value (a ``dictionary`` entry or a ``--set``): ``key`` names the option, so
+    the loader can point at the dictionary line or the --set that gave it."""
+
+    def __init__(self, message: str, key: str, pos: SourcePos | None = None,
+                 source_line: str | None = None) -> None:
+        super().__init__(message, pos, source_line)
+        self.key = key
+
+
 class TbsimErrors(TbsimError):
     """Several independent problems found at once (e.g. every unknown class of a scene), each
     reported at its own position; the exit status is the first one's."""

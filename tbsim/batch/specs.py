@@ -114,6 +114,8 @@ def parse_seeds(text: str) -> list[int]:
         hi = int(m.group(2)) if m.group(2) is not None else lo
         if hi < lo:
             raise TbsimError(f"--seeds {text!r}: the range {lo}-{hi} is empty (write the smaller seed first)")
+        if lo < -(1 << 63) or hi > (1 << 63) - 1:
+            raise TbsimError(f"--seeds {text!r}: a seed is a Java long, from -2**63 to 2**63-1")
         if hi - lo >= 1_000_000:
             raise TbsimError(f"--seeds {text!r}: more than a million seeds in one range")
         seeds.extend(range(lo, hi + 1))

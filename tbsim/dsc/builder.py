@@ -8,6 +8,7 @@ deliberately reads a file differently from TeamBots 2.0e, or where a file looks 
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 from typing import Any
 
@@ -92,6 +93,13 @@ class SceneBuilder:
 
     def number(self, token: Token, directive: str, index: int, last: bool) -> float:
         reading = read_number(token.value)
+        if not math.isfinite(reading.value):  # TeamBots rejects it too (it becomes a word)
+            raise self.error(
+                f"{directive}: {describe_argument(directive, index)} {token.value} is too large for"
+                f" a double (TeamBots 2.0e writes it as {reading.java_text or 'Infinity'}, a word,"
+                " and rejects the file)",
+                token,
+            )
         self.last_number = reading.value
         if reading.java_text is not None:
             self.warn(self._corruption_message(token.value, reading, directive, index, last), token)
@@ -466,6 +474,7 @@ class SceneBuilder:
                 " line is read as statements",
                 keyword,
             )
+        self.setting_positions[f"dictionary {key.value}"] = self.pos(key)
         self.dictionary[key.value] = (
             string_value(value.value) if value.type == "STRING" else value.value
         )

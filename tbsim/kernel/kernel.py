@@ -14,16 +14,20 @@ from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 from tbsim import jmath
-from tbsim.errors import TbsimError
+from tbsim.errors import SourcePos, TbsimError
 from tbsim.kernel.context import RunContext
 from tbsim.kernel.control import DONE, ERROR, OK
-from tbsim.kernel.loader import build_world, controller_error
+from tbsim.kernel.loader import build_world, controller_error, positioned
 from tbsim.kernel.results import RunResult, TrialResult
 from tbsim.kernel.world import World
 from tbsim.plugins.registry import Registry
 
 if TYPE_CHECKING:
     from tbsim.dsc.model import Scene
+
+#: The range of a Java long: what TeamBots' seed is.
+JAVA_LONG_MIN = -(1 << 63)
+JAVA_LONG_MAX = (1 << 63) - 1
 
 #: The math mode used when none is asked for (see README, "Exact and fast math").
 DEFAULT_MATH = "exact"
@@ -90,6 +94,14 @@ class Kernel:
         s = scene.settings
         self.seed = s.seed if seed is None else int(seed)
         self.timeout = s.timeout if timeout is None else int(timeout)
+        self._timeout_given = timeout is not None
+        if seed is not None and not JAVA_LONG_MIN <= int(seed) <= JAVA_LONG_MAX:
+            raise TbsimError(
+                f"seed {int(seed)} is out of range: a seed is a Java long, from {JAVA_LONG_MIN}"
+                f" to {JAVA_LONG_MAX} (a larger one would silently wrap)"
+            )
+        if trials is not None and int(trials) < 0:  # as `trials -1` in a file
+            raise TbsimError(f"--trials {int(trials)}: the number of trials must not be negative")
         self.timestep = int(s.timestep)
         n = s.trials if trials is None else int(trials)
         self.trials = max(1, n)
@@ -173,6 +185,8 @@ class Kernel:
     def _call(self, c: Any, method: str) -> Any:
         try:
             return getattr(c, method)()
+        except TbsimError as exc:  # a user error the team found (a bad option): exit 2, positioned
+            raise positioned(exc, self.scene, self.options) from None
         except (Exception, SystemExit) as exc:  # a team's sys.exit() is its failure, not tbsim's exit
             raise self._controller_error(c, exc, method) from exc
 
@@ -180,6 +194,23 @@ class Kernel:
         robot = c.robot
         at = f" at step {self.steps} (t = {self.sim_time} ms)"
         return controller_error(self.scene.entities[robot.id], robot.id, exc, where, at)
+
+    def _no_timeout_error(self) -> TbsimError:
+        """Why a headless run cannot start without a positive timeout, at the cause."""
+        if self._timeout_given:
+            return TbsimError(f"--timeout {self.timeout}: must be positive, or the run would never end")
+        pos = self.scene.settings_pos("timeout") if hasattr(self.scene, "settings_pos") else None
+        if pos is not None:
+            return TbsimError(
+                f"timeout {self.timeout}: a timeout that is not positive means no end, so a headless"
+                " run would never end (TeamBots would run forever); pass --timeout MS",
+                pos, self.scene.source_line(pos),
+            )
+        return TbsimError(
+            "the scene sets no timeout, so a headless run would never end "
+            "(TeamBots would run forever); add a timeout statement or pass --timeout MS",
+            SourcePos(str(self.scene.path), 1, 1),
+        )
 
     # -- stepping --------------------------------------------------------------------------
     def run_trial(self, max_steps: int | None = None, on_step: Callable[["Kernel"], None] | None = None) -> bool:
@@ -262,10 +293,7 @@ class Kernel:
         trial's world is built, after every step, and after its last step (before trial_end()).
         """
         if self.timeout <= 0:
-            raise TbsimError(
-                f"{self.scene.path}: the scene sets no timeout, so a headless run would never end "
-                "(TeamBots would run forever); pass --timeout MS"
-            )
+            raise self._no_timeout_error()
         try:
             while self.in_trial or self.trial + 1 < self.trials:
                 if not self.in_trial:

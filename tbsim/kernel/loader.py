@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from tbsim.dsc.model import MAX_ENTITIES, entity_seeds
-from tbsim.errors import SourcePos, TbsimError, exception_text, raise_all
+from tbsim.errors import OptionError, SourcePos, TbsimError, exception_text, raise_all
 from tbsim.kernel.context import RunContext
 from tbsim.kernel.control import ControlSystem
 from tbsim.kernel.world import TBDictionary, World
@@ -60,6 +60,19 @@ def controller_error(
         e.control_pos,
         team_traceback(exc),
     )
+
+
+def positioned(exc: TbsimError, scene: "Scene", options: Mapping[str, str] | None) -> TbsimError:
+    """A user error a control system raised, pointed at its cause: a bad option at the --set
+    that gave it, or at the ``dictionary`` line that did."""
+    if not isinstance(exc, OptionError) or exc.pos is not None:
+        return exc
+    if options and exc.key in options:
+        return OptionError(f"--set {exc.key}={options[exc.key]}: {exc.message}", exc.key)
+    pos = scene.settings_pos(f"dictionary {exc.key}")
+    if pos is None:
+        return exc
+    return OptionError(exc.message, exc.key, pos, _source_line(scene, pos))
 
 
 def _source_line(scene: "Scene", pos: SourcePos | None) -> str | None:
@@ -119,6 +132,8 @@ def build_world(
             controller.options = dict(ctl_options)
             try:
                 controller.init()
+            except TbsimError as exc:
+                raise positioned(exc, scene, options) from None
             except (Exception, SystemExit) as exc:
                 raise controller_error(e, ident, exc, "init") from exc
             world.objects.append(robot)
@@ -161,6 +176,8 @@ def build_world(
     for controller, e in robot_lines:
         try:
             controller.configure()
+        except TbsimError as exc:
+            raise positioned(exc, scene, options) from None
         except (Exception, SystemExit) as exc:
             raise controller_error(e, controller.robot.id, exc, "configure") from exc
     return world, next_seed

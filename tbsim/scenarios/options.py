@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
-from tbsim.errors import TbsimError
+from tbsim.errors import OptionError, TbsimError
 
 _TRUE = {"true", "yes", "on", "1", "1.0"}
 _FALSE = {"false", "no", "off", "0", "0.0"}
@@ -25,7 +25,7 @@ class OptionReader:
         self.owner = owner
 
     def _fail(self, key: str, value: str, expected: str) -> TbsimError:
-        return TbsimError(f"option {key}={value!r} ({self.owner}): expected {expected}")
+        return OptionError(f"option {key}={value!r} ({self.owner}): expected {expected}", key)
 
     def raw(self, key: str) -> str | None:
         v = self.options.get(key)

@@ -123,12 +123,12 @@ def test_java_double_text(value: float, text: str) -> None:
     assert java_double_text(value) == text
 
 
-def test_huge_digit_strings_do_not_crash() -> None:
-    scene = parse_text("bounds " + "9" * 400 + " ." + "9" * 400 + " 1 2")
-    left, right, _, _ = scene.settings.bounds
-    assert left == float("inf")
-    assert right != right  # inf / inf: NaN, as Java computes it
-    assert any("Infinity" in w.message for w in scene.warnings)
+def test_huge_digit_strings_are_refused_not_read_as_infinity() -> None:
+    # TeamBots writes such a number as the word Infinity and rejects the file (issue 18: an
+    # infinite coordinate used to be accepted with a warning, and a ball at +inf scored at t = 0)
+    with pytest.raises(TbsimError, match=r"argument 1 \(left\) 9{400} is too large.*Infinity") as info:
+        parse_text("bounds " + "9" * 400 + " ." + "9" * 400 + " 1 2")
+    assert (info.value.pos.line, info.value.pos.col) == (1, 8)
 
 
 # -- words --------------------------------------------------------------------------------------
