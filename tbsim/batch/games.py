@@ -129,9 +129,17 @@ def prepare(specs: Iterable[RunSpec], *, warn: Any = None) -> list[PreparedRun]:
         if spec.paths not in registries:
             registries[spec.paths] = build_registry(make_plugin_manager(), paths=spec.paths)
         registry = registries[spec.paths]
+        given = {name: side for side, name in (("east", spec.east), ("west", spec.west)) if name}
         for robot in scene.robots:
             if (spec.paths, robot.control_class) not in checked:
-                registry.resolve("control", robot.control_class, robot.control_pos)
+                side = given.get(robot.control_class)
+                try:  # a name given by --west/--east is reported there, not at a robot line
+                    registry.resolve("control", robot.control_class,
+                                     None if side else robot.control_pos)
+                except TbsimError as exc:
+                    if side is None:
+                        raise
+                    raise TbsimError(f"--{side} {robot.control_class}: {exc.message}") from None
                 checked.add((spec.paths, robot.control_class))
         timeout = scene.settings.timeout if spec.timeout is None else int(spec.timeout)
         if timeout <= 0:

@@ -90,3 +90,13 @@ def play_from_args(
             print(f"{r.west_team} v {r.east_team} seed {r.seed}: {r.status}: {r.error}",
                   file=sys.stderr)
     return runs, results
+
+
+def failure_status(results: Sequence[GameResult]) -> int:
+    """Exit status of a batch: 1 (with a count on stderr) if any game failed or timed out."""
+    failed = sum(1 for r in results if not r.ok)
+    if not failed:
+        return 0
+    print(f"error: {failed} of {len(results)} games failed or went past the wall limit"
+          " (listed above; the CSV has a row for each)", file=sys.stderr)
+    return 1

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from tbsim.commands._batch import add_batch_options, play_from_args
+from tbsim.commands._batch import add_batch_options, failure_status, play_from_args
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -26,4 +26,4 @@ def run(args: argparse.Namespace) -> int:
     runs, results = play_from_args(args, [(args.west, args.east)])
     print(format_summary(summarise(results), runs[0].west_team, runs[0].east_team))
     print(f"results: {args.out}")
-    return 0
+    return failure_status(results)

@@ -13,7 +13,7 @@ import io
 import os
 from pathlib import Path
 
-from tbsim.commands._batch import add_batch_options, play_from_args
+from tbsim.commands._batch import add_batch_options, failure_status, play_from_args
 from tbsim.errors import TbsimError
 
 
@@ -64,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
     table_path = args.table or default_table_path(args.out)
     write_table_csv(table, table_path)
     print(f"\ngames: {args.out}\nstandings: {table_path}")
-    return 0
+    return failure_status(results)
 
 
 TABLE_COLUMNS = ("rank", "team", "played", "wins", "draws", "losses", "goals_for",

@@ -90,7 +90,7 @@ def test_sigkill_then_resume(tmp_path):
 def test_a_raising_team_is_a_failed_row_and_the_batch_goes_on(tmp_path, capsys):
     out = tmp_path / "crash.csv"
     assert batch(out, "--seeds", "1-4", "--west", "CrashTeam", "--east", "BasicTeam",
-                 "--timeout", "5000", "--path", team_dir(tmp_path), "--jobs", "2") == 0
+                 "--timeout", "5000", "--path", team_dir(tmp_path), "--jobs", "2") == 1  # issue 18
     rs = rows(out)
     assert len(rs) == 4
     failed = [r for r in rs if r["status"] == "failed"]
@@ -108,7 +108,7 @@ def test_wall_limit_kills_a_runaway_game(tmp_path):
     out = tmp_path / "runaway.csv"
     t0 = time.monotonic()
     assert batch(out, "--seeds", "1-2", "--west", "RunawayTeam", "--timeout", "5000",
-                 "--path", team_dir(tmp_path), "--jobs", "2", "--wall-limit", "3") == 0
+                 "--path", team_dir(tmp_path), "--jobs", "2", "--wall-limit", "3") == 1
     assert time.monotonic() - t0 < 40
     statuses = sorted(r["status"] for r in rows(out))
     assert statuses == ["ok", "timeout"]
