@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 import tbsim
-from tbsim.errors import TbsimError
+from tbsim.errors import OptionError, TbsimError
 from tbsim.kernel.control import DONE, OK, ControlSystem
 from tbsim.learning import LearningFileError, load_agent, make_agent
 from tbsim.scenarios.referee import FINISHED, PLAY, EpisodeReferee, find_referee
@@ -161,8 +161,8 @@ class LearningControlSystem(ControlSystem):
         meta = self.metadata()
         try:
             return load_agent(path, require={k: meta[k] for k in ("scenario", "state", "actions_deg")})
-        except LearningFileError as exc:
-            raise TbsimError(f"load_weights: {exc}") from None
+        except LearningFileError as exc:  # positioned by the loader: the --set or dictionary line
+            raise OptionError(f"cannot load these weights: {exc}", "load_weights") from None
 
     def save_weights(self, path: str) -> None:
         self.agent.save(path, metadata={**self.metadata(), "settings": self.settings.signature()})

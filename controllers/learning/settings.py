@@ -133,6 +133,6 @@ def read_settings(options: dict[str, str], owner: str, default_alpha: float) -> 
         decision_interval=o.int("decision_interval", 1, lo=1),
         learning=o.bool("learning", True),
         learner=o.str("learner"),
-        load_weights=o.str("load_weights"),
-        save_weights=o.str("save_weights"),
+        load_weights=o.path("load_weights"),
+        save_weights=o.path("save_weights"),
     )

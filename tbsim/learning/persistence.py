@@ -136,18 +136,92 @@ def _atomic_savez(path: str, arrays: dict[str, np.ndarray]) -> None:
         os.close(dir_fd)
 
 
+#: The most bytes the small members of a saved agent (format, version, meta JSON) may declare.
+MAX_META_BYTES = 64 << 20
+#: Besides the weights, the other arrays (traces, last features, coder contents) may together
+#: declare at most this many times the weights' bytes, plus MAX_META_BYTES.
+MAX_OTHER_FACTOR = 4
+
+
+def _headers(p: str) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
+    """Each member's declared shape and dtype, read from its .npy header without decompressing
+    the data (so an enormous array is refused before it is read)."""
+    out: dict[str, tuple[tuple[int, ...], np.dtype]] = {}
+    with zipfile.ZipFile(p) as zf:
+        for info in zf.infolist():
+            if not info.filename.endswith(".npy"):
+                continue
+            with zf.open(info) as fh:
+                version = np.lib.format.read_magic(fh)
+                if version == (1, 0):
+                    shape, _, dtype = np.lib.format.read_array_header_1_0(fh)
+                else:
+                    shape, _, dtype = np.lib.format.read_array_header_2_0(fh)
+            out[info.filename[: -len(".npy")]] = (tuple(shape), np.dtype(dtype))
+    return out
+
+
+def _nbytes(header: tuple[tuple[int, ...], np.dtype]) -> int:
+    shape, dtype = header
+    n = 1
+    for d in shape:
+        n *= int(d)
+    return n * dtype.itemsize
+
+
 def _read(path: str | os.PathLike[str]) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
-    """Read and check the container; return (meta, arrays). Everything is read eagerly."""
+    """Read and check the container; return (meta, arrays). The small members are read and checked
+    first, the arrays' declared sizes next, and only then the arrays themselves."""
     p = os.fspath(path)
+    if os.path.isdir(p):
+        raise LearningFileError(p, "is a directory, not a saved agent")
+    if not os.path.exists(p):
+        raise LearningFileError(p, "no such file")
     try:
+        if os.path.getsize(p) == 0:
+            raise LearningFileError(p, "the file is empty")
+        if not zipfile.is_zipfile(p):
+            raise LearningFileError(p, "not an .npz file (not a zip archive: corrupt or truncated?)")
+        headers = _headers(p)
+        small = ("format", "format_version", "meta")
+        for name in small:
+            if name in headers and _nbytes(headers[name]) > MAX_META_BYTES:
+                raise LearningFileError(p, f"member {name!r} is implausibly large")
         with np.load(p, allow_pickle=False) as npz:
-            arrays = {name: npz[name] for name in npz.files}
-    except FileNotFoundError:
-        raise LearningFileError(p, "no such file") from None
-    except IsADirectoryError:
-        raise LearningFileError(p, "is a directory, not a saved agent") from None
-    except (zipfile.BadZipFile, EOFError, ValueError, OSError, KeyError) as exc:
+            arrays = {name: npz[name] for name in small if name in npz.files}
+            meta = _check_head(p, arrays, set(npz.files))
+            shape = (meta["n_actions"], meta["n_weights"])
+            w_shape, w_dtype = headers.get("weights", ((), np.dtype("O")))
+            if w_dtype != np.float64 or w_shape != shape:
+                raise LearningFileError(
+                    p, f"weights are {w_dtype}{list(w_shape)}, expected float64{list(shape)}"
+                    " (checked before reading them)"
+                )
+            others = sum(_nbytes(h) for name, h in headers.items() if name not in small + ("weights",))
+            if others > MAX_OTHER_FACTOR * _nbytes(headers["weights"]) + MAX_META_BYTES:
+                raise LearningFileError(p, f"the arrays besides the weights declare {others:,} bytes,"
+                                        " far more than a saved agent holds")
+            for name in npz.files:
+                if name not in arrays:
+                    arrays[name] = npz[name]
+    except LearningFileError:
+        raise
+    except (zipfile.BadZipFile, EOFError, ValueError, OSError, KeyError, TypeError) as exc:
         raise LearningFileError(p, f"not a readable .npz file (corrupt or truncated?): {exc}") from exc
+    weights = arrays["weights"]
+    if weights.dtype != np.float64 or weights.shape != shape:  # the data, as the header said
+        raise LearningFileError(
+            p, f"weights are {weights.dtype}{list(weights.shape)}, expected float64{list(shape)}"
+        )
+    bad = int(weights.size - np.count_nonzero(np.isfinite(weights)))
+    if bad:
+        raise LearningFileError(p, f"{bad:,} of the {weights.size:,} weights are NaN or infinite"
+                                " (a diverged run?); refusing to act on them")
+    return meta, arrays
+
+
+def _check_head(p: str, arrays: dict[str, np.ndarray], files: set[str]) -> dict[str, Any]:
+    """The format tag, version and metadata of a saved agent, checked."""
     if "format" not in arrays or str(arrays["format"]) != FORMAT_NAME:
         raise LearningFileError(p, f"not a saved tbsim learning agent (no {FORMAT_NAME!r} tag)")
     try:
@@ -160,7 +234,7 @@ def _read(path: str | os.PathLike[str]) -> tuple[dict[str, Any], dict[str, np.nd
             p, f"file format version {version} is {newer} the supported version {FORMAT_VERSION}"
         )
     missing = [k for k in ("meta", "weights", "trace_idx", "trace_val", "last_features")
-               if k not in arrays]
+               if k not in files]
     if missing:
         raise LearningFileError(p, f"incomplete file, missing {', '.join(missing)}")
     try:
@@ -168,15 +242,11 @@ def _read(path: str | os.PathLike[str]) -> tuple[dict[str, Any], dict[str, np.nd
         for key in ("algorithm", "n_actions", "n_weights", "hyperparameters", "coder", "rng",
                     "learning", "episode", "stats", "metadata"):
             meta[key]
+        if not all(isinstance(meta[k], int) and meta[k] > 0 for k in ("n_actions", "n_weights")):
+            raise ValueError("n_actions and n_weights must be positive integers")
     except (ValueError, KeyError, TypeError) as exc:
         raise LearningFileError(p, f"damaged metadata: {exc!r}") from None
-    weights = arrays["weights"]
-    shape = (meta["n_actions"], meta["n_weights"])
-    if weights.dtype != np.float64 or weights.shape != shape:
-        raise LearningFileError(
-            p, f"weights are {weights.dtype}{list(weights.shape)}, expected float64{list(shape)}"
-        )
-    return meta, arrays
+    return meta  # type: ignore[no-any-return]
 
 
 def read_agent_metadata(path: str | os.PathLike[str]) -> dict[str, Any]:

@@ -90,6 +90,15 @@ class OptionReader:
         names = sorted(set(choices))
         raise self._fail(key, v, "one of " + ", ".join(names))
 
+    def path(self, key: str) -> str | None:
+        """A file name; given but empty (``--set load_weights=``) is an error, not "unset"."""
+        v = self.options.get(key)
+        if v is None:
+            return None
+        if not str(v).strip():
+            raise self._fail(key, str(v), "a file name (the value is empty)")
+        return str(v).strip()
+
     def str(self, key: str, default: str | None = None) -> str | None:
         v = self.raw(key)
         return default if v is None else v
