@@ -152,7 +152,7 @@ def config_columns(learner: dict[str, Any], scenario: str) -> tuple[tuple[str, s
 def learn(args: argparse.Namespace) -> int:
     from tbsim import __version__
     from tbsim.experiments.parallel import run_specs
-    from tbsim.experiments.results import merge_runs, read_json, run_paths, write_json
+    from tbsim.experiments.results import merge_runs, read_json_object, run_paths, write_json
     from tbsim.experiments.runner import LearningRunSpec
 
     if not os.path.isfile(args.file):
@@ -182,18 +182,26 @@ def learn(args: argparse.Namespace) -> int:
     out = args.out
     manifest_path = os.path.join(out, "manifest.json")
     if os.path.exists(manifest_path):
-        old = read_json(manifest_path)
-        diff = sorted(k for k in config if old.get("config", {}).get(k) != config[k])
+        old = {} if args.overwrite and not _is_json_object(manifest_path) else \
+            read_json_object(manifest_path, "tbsim learn manifest")
+        old_config = old.get("config")
+        if not isinstance(old_config, dict):
+            old_config = {}
+        diff = sorted(k for k in config if old_config.get(k) != config[k])
         if diff and not args.overwrite:
             raise TbsimError(
                 f"{out} holds results of a different configuration (differs in "
                 f"{', '.join(diff)}); choose another --out or pass --overwrite")
         if diff:
             shutil.rmtree(os.path.join(out, "runs"), ignore_errors=True)
-        elif old.get("episodes", 0) > episodes and not args.overwrite:
+        elif isinstance(old.get("episodes"), int) and old["episodes"] > episodes and not args.overwrite:
             raise TbsimError(f"{out} has runs of {old['episodes']} episodes; --episodes "
                              f"{episodes} would drop some (pass --overwrite to start again)")
     os.makedirs(os.path.join(out, "runs"), exist_ok=True)
+    for r in range(args.runs):  # a damaged run state is named here, before any run starts
+        state_path = run_paths(out, r)["state"]
+        if os.path.exists(state_path):
+            read_json_object(state_path, "run state", "delete it to play that run again")
     write_json(manifest_path, {"config": config, "episodes": episodes, "runs": args.runs,
                                "tbsim_version": __version__,
                                "command": ["tbsim", "learn", *sys.argv[2:]]})
@@ -213,6 +221,17 @@ def learn(args: argparse.Namespace) -> int:
     if not args.quiet:
         print_summary(summary, outcomes, out)
     return 1 if failures else 0
+
+
+def _is_json_object(path: str) -> bool:
+    from tbsim.errors import TbsimError
+    from tbsim.experiments.results import read_json_object
+
+    try:
+        read_json_object(path, "manifest")
+    except TbsimError:
+        return False
+    return True
 
 
 def summarise(out: str, specs: list[Any]) -> dict[str, Any]:

@@ -103,6 +103,45 @@ def read_json(path: str) -> Any:
         return json.load(f)
 
 
+def read_json_object(path: str, what: str,
+                     fix: str = "delete it, or pass --overwrite to start again") -> dict[str, Any]:
+    """A JSON object tbsim wrote (a manifest, a run's state), or a TbsimError naming the file."""
+    from tbsim.errors import TbsimError
+
+    try:
+        with open(path, encoding="utf-8") as f:
+            data = json.load(f)
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise TbsimError(f"{path}: not a valid {what} ({exc}); {fix}") from None
+    if not isinstance(data, dict):
+        raise TbsimError(f"{path}: not a valid {what} (a JSON {type(data).__name__}, not an object);"
+                         f" {fix}")
+    return data
+
+
+def valid_rows(path: str, header: Sequence[str], run: int) -> int:
+    """How many rows at the start of a run's CSV are whole: every column present, the run's
+    number, episodes 0, 1, 2, ... in order. A last line without its line end was torn by a
+    kill and does not count; nor does anything after the first bad row."""
+    if not os.path.exists(path):
+        return 0
+    with open(path, newline="", encoding="utf-8", errors="replace") as f:
+        text = f.read()
+    if text and not text.endswith("\n"):
+        text = text[: text.rfind("\n") + 1]  # drop the torn last line
+    reader = csv.DictReader(io.StringIO(text))
+    if list(reader.fieldnames or []) != list(header):
+        return 0
+    n = 0
+    for row in reader:
+        if None in row or any(row.get(k) is None for k in header):
+            break
+        if row["run"] != str(run) or row["episode"] != str(n):
+            break
+        n += 1
+    return n
+
+
 def csv_line(values: Sequence[str]) -> str:
     buf = io.StringIO()
     csv.writer(buf, lineterminator="\n").writerow(values)

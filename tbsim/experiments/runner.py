@@ -20,8 +20,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from tbsim.errors import TbsimError
-from tbsim.experiments.results import EPISODE_COLUMNS, csv_line, format_number, read_json, \
-    run_paths, truncate_rows, write_json
+from tbsim.experiments.results import EPISODE_COLUMNS, csv_line, format_number, \
+    read_json_object, run_paths, truncate_rows, valid_rows, write_json
 
 __all__ = ["LearningRunSpec", "RunOutcome", "execute_run", "CHUNK_STEPS"]
 
@@ -102,11 +102,15 @@ def execute_run(spec: LearningRunSpec) -> RunOutcome:
     start = 0
     if paths is not None:
         os.makedirs(os.path.dirname(paths["csv"]), exist_ok=True)
-        state = read_json(paths["state"]) if os.path.exists(paths["state"]) else {}
-        if state.get("complete") and state.get("episodes") == spec.episodes:
+        state = (read_json_object(paths["state"], "run state", "delete it to play that run again")
+                 if os.path.exists(paths["state"]) else {})
+        whole = valid_rows(paths["csv"], header, spec.run)
+        if state.get("complete") and state.get("episodes") == spec.episodes and whole == spec.episodes:
             return RunOutcome(spec.run, spec.seed, spec.episodes, spec.episodes, 0, 0, 0.0,
                               weights=paths["weights"] if os.path.exists(paths["weights"]) else None)
         start = min(_checkpoint_episodes(paths), spec.episodes)
+        if whole < start:  # rows the checkpoint covers were lost or torn: play the run again
+            start = 0
         truncate_rows(paths["csv"], start, header)
     options = dict(spec.options)
     for key in ("save_weights", "load_weights", "episodes", "first_episode"):
