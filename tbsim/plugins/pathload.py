@@ -15,7 +15,24 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from types import ModuleType
 
-from tbsim.errors import TbsimError
+from tbsim.errors import TbsimError, exception_text
+
+
+def _wrong_kind(cls: type, kind: str) -> str | None:
+    """What ``cls`` is, if it cannot serve as ``kind`` (None if it can): a control system named
+    on an ``object`` line would otherwise be called with an object's arguments."""
+    # by name: the plugins layer does not import the kernel (docs/architecture.md)
+    is_control = any(c.__name__ == "ControlSystem" and c.__module__ == "tbsim.kernel.control"
+                     for c in cls.__mro__)
+    if kind == "control":
+        return None if is_control else "not a control system"
+    if is_control:
+        return "a control system"
+    if not (callable(getattr(cls, "init", None)) and callable(getattr(cls, "step", None))):
+        return "not a simulated object (it has no init() and step())"
+    if kind == "robot" and not getattr(cls, "is_robot", False):
+        return "a simulated object that is not a robot (is_robot is false)"
+    return None
 
 
 class PathLoader:
@@ -25,6 +42,8 @@ class PathLoader:
             if not p.is_dir():
                 raise TbsimError(f"--path {p}: not a directory")
         self._modules: dict[Path, ModuleType] = {}
+        #: (kind, name) -> what the class found is, when it is not of the kind asked for
+        self.conflicts: dict[tuple[str, str], str] = {}
 
     def __call__(self, kind: str, name: str) -> Callable[[], object] | None:
         parts = name.split(".")
@@ -43,7 +62,10 @@ class PathLoader:
             module = self._load(file, base, module_parts)
             obj = getattr(module, attr, None)
             if obj is not None and isinstance(obj, type):
-                return obj
+                wrong = _wrong_kind(obj, kind)
+                if wrong is None:
+                    return obj
+                self.conflicts[(kind, name)] = wrong
         return None
 
     def _load(self, file: Path, base: Path, module_parts: list[str]) -> ModuleType:
@@ -57,8 +79,10 @@ class PathLoader:
         sys.modules[modname] = module
         try:
             spec.loader.exec_module(module)
-        except Exception as exc:
+        except (Exception, SystemExit) as exc:
             del sys.modules[modname]
-            raise TbsimError(f"--path module {file} failed to import: {exc!r}") from exc
+            raise TbsimError(
+                f"--path module {file} failed to import: {type(exc).__name__}: {exception_text(exc)}"
+            ) from None
         self._modules[file] = module
         return module

@@ -79,7 +79,11 @@ class Registry:
             return factory
         other = [k for k in KINDS if k != kind and name in self._by_kind[k]]
         what = {"object": "simulated object", "robot": "robot", "control": "control system"}[kind]
-        if other:
+        conflict = getattr(self.path_loader, "conflicts", {}).get((kind, name))
+        if conflict:
+            msg = (f"class conflict for '{name}': the class found on a --path directory is"
+                   f" {conflict}, not a {what}")
+        elif other:
             msg = (
                 f"class conflict for '{name}': it is a registered "
                 f"{other[0] if other[0] != 'control' else 'control system'}, not a {what}"

@@ -155,8 +155,9 @@ def test_zero_or_negative_timestep_is_an_error_not_an_endless_loop():
 
 
 def test_no_timeout_is_an_error_for_a_headless_run():
-    with pytest.raises(TbsimError, match="no timeout"):
+    with pytest.raises(TbsimError, match="timeout -1: a timeout that is not positive") as err:
         Kernel(scene(timeout=-1)).run()
+    assert (err.value.pos.line, err.value.pos.col) == (2, 1)  # the timeout statement
 
 
 def test_unknown_class_is_reported_at_its_position_with_suggestions():
