@@ -11,6 +11,7 @@ prints the parsed models, or the errors, instead.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 from typing import Any
@@ -36,6 +37,21 @@ def register(subparsers: Any) -> None:
     parser.set_defaults(func=run)
 
 
+def _with_name_warnings(scene: Any, registry: Any, strict: bool) -> Any:
+    """The scene with the loader's ambiguous-name warnings added in line order (the first one
+    raised as an error under ``strict``, as ``run --strict`` does)."""
+    from tbsim.kernel.names import scene_name_warnings
+
+    extra = scene_name_warnings(scene, registry)
+    if not extra:
+        return scene
+    if strict:
+        w = extra[0]
+        raise TbsimError(w.message, w.pos, w.source_line)
+    merged = sorted(scene.warnings + tuple(extra), key=lambda w: (w.pos.line, w.pos.col) if w.pos else (0, 0))
+    return dataclasses.replace(scene, warnings=tuple(merged))
+
+
 def run(args: argparse.Namespace) -> int:
     failed = 0
     results: list[dict[str, Any]] = []
@@ -57,6 +73,7 @@ def run(args: argparse.Namespace) -> int:
                 from tbsim.kernel.loader import unresolved_classes
 
                 raise_all(unresolved_classes(scene, registry))
+                scene = _with_name_warnings(scene, registry, args.strict)
         except TbsimError as exc:
             failed += 1
             errors = exc.errors if isinstance(exc, TbsimErrors) else [exc]
