@@ -155,14 +155,15 @@ def _bounded(seconds: float) -> Iterator[None]:
 
 
 def survive(path: Path, command: str = "check") -> tuple[str, str]:
-    """Run ``tbsim check FILE`` (or a short ``tbsim run``) in this process: (class, stderr).
+    """Run ``tbsim check FILE`` (``run``: a 200 ms ``tbsim run``; ``run-as-written``: with the
+    file's own timeout) in this process: (class, output).
 
     The class is one of CLEAN's values, or ``crash: <exception>`` / ``hang`` / ``exit N``.
     """
     from tbsim.cli import main
 
-    args = ["check", str(path)] if command == "check" else [
-        "run", str(path), "--timeout", "200", "--quiet"]
+    args = {"check": ["check", str(path)], "run": ["run", str(path), "--timeout", "200", "--quiet"],
+            "run-as-written": ["run", str(path), "--quiet"]}[command]
     err, out = io.StringIO(), io.StringIO()
     try:
         with _bounded(HANG_S), contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
