@@ -22,9 +22,21 @@ def add_file(p: argparse.ArgumentParser, metavar: str = "FILE.dsc",
     p.add_argument("file", metavar=metavar, help=help)
 
 
+def java_long(text: str) -> int:
+    """An argparse type: an integer in a Java long's range (TeamBots' seed), never wrapped."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid int value: {text!r}") from None
+    if not -(1 << 63) <= value <= (1 << 63) - 1:
+        raise argparse.ArgumentTypeError(
+            f"seed {value} is out of range: a seed is a Java long, from {-(1 << 63)} to {(1 << 63) - 1}")
+    return value
+
+
 def add_seed(p: argparse.ArgumentParser, help: str = "override the scene's seed",
              default: int | None = None) -> None:
-    p.add_argument("--seed", type=int, default=default, help=help)
+    p.add_argument("--seed", type=java_long, default=default, help=help)
 
 
 def add_timeout(p: argparse.ArgumentParser) -> None:

@@ -170,6 +170,9 @@ def learn(args: argparse.Namespace) -> int:
     info = probe_scenario(args.file, options, probe_seed, math)
     seed0 = args.seed if args.seed is not None else max(0, info["scene_seed"])
     episodes = args.episodes if args.episodes is not None else info["default_episodes"]
+    if seed0 + args.runs - 1 > (1 << 63) - 1:
+        raise TbsimError(f"--seed {seed0} with --runs {args.runs}: run r uses seed + r, and the last"
+                         " one would be past a Java long's range")
     config = {
         "scenario_file": os.path.abspath(args.file),
         "scenario_sha256": _file_sha256(args.file),

@@ -58,7 +58,10 @@ def cli(*args: str) -> tuple[int, str, str]:
 
     out, err = io.StringIO(), io.StringIO()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        status = main(list(args))
+        try:
+            status = main(list(args))
+        except SystemExit as exc:  # argparse refusing an argument: its usage error, status 2
+            status = int(exc.code or 0)
     return status, out.getvalue(), err.getvalue()
 
 
