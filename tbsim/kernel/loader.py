@@ -16,7 +16,9 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 from tbsim.dsc.model import MAX_ENTITIES, entity_seeds
-from tbsim.errors import SourcePos, TbsimError, TbsimWarning, raise_all
+from tbsim.errors import (
+    OptionError, SourcePos, TbsimError, TbsimWarning, exception_text, raise_all,
+)
 from tbsim.kernel.context import RunContext
 from tbsim.kernel.control import ControlSystem
 from tbsim.kernel.names import accepts, resolve_control, resolve_object
@@ -59,10 +61,23 @@ def controller_error(
     """The error for a control system that raised in ``where()`` (``at``: when, if stepping)."""
     return ControllerError(
         f"control system {e.control_class} of robot {robot_id} raised "
-        f"{type(exc).__name__} in {where}(){at}: {exc}",
+        f"{type(exc).__name__} in {where}(){at}: {exception_text(exc)}",
         e.control_pos,
         team_traceback(exc),
     )
+
+
+def positioned(exc: TbsimError, scene: "Scene", options: Mapping[str, str] | None) -> TbsimError:
+    """A user error a control system raised, pointed at its cause: a bad option at the --set
+    that gave it, or at the ``dictionary`` line that did."""
+    if not isinstance(exc, OptionError) or exc.pos is not None:
+        return exc
+    if options and exc.key in options:
+        return OptionError(f"--set {exc.key}={options[exc.key]}: {exc.message}", exc.key)
+    pos = scene.settings_pos(f"dictionary {exc.key}")
+    if pos is None:
+        return exc
+    return OptionError(exc.message, exc.key, pos, _source_line(scene, pos))
 
 
 def _source_line(scene: "Scene", pos: SourcePos | None) -> str | None:
@@ -122,7 +137,9 @@ def build_world(
             controller.options = dict(ctl_options)
             try:
                 controller.init()
-            except Exception as exc:
+            except TbsimError as exc:
+                raise positioned(exc, scene, options) from None
+            except (Exception, SystemExit) as exc:
                 raise controller_error(e, ident, exc, "init") from exc
             world.objects.append(robot)
             world.robots.append(robot)
@@ -164,7 +181,9 @@ def build_world(
     for controller, e in robot_lines:
         try:
             controller.configure()
-        except Exception as exc:
+        except TbsimError as exc:
+            raise positioned(exc, scene, options) from None
+        except (Exception, SystemExit) as exc:
             raise controller_error(e, controller.robot.id, exc, "configure") from exc
     return world, next_seed
 
