@@ -66,16 +66,19 @@ def test_a_dictionary_option_error_points_at_its_line(tmp_path):
     path.write_text("".join(lines), encoding="latin-1")
     status, _, err = cli("run", str(path), "--timeout", "500")
     assert status == 2
-    assert err.startswith(f"{path}:{line + 1}:1: error: option alpha='banana' (LearningShooter):"
-                          " expected a number\n  dictionary alpha banana\n")
+    # the option check (the classes' declared options) refuses it before the world is built,
+    # at the value's column
+    assert err.startswith(f"{path}:{line + 1}:18: error: dictionary alpha: value 'banana': expected a "
+                          "number (LearningShooter reads alpha as float in [0, inf])\n"
+                          "  dictionary alpha banana\n")
     assert "Traceback" not in err and err.count("error:") == 1
 
 
 def test_a_set_option_error_names_the_set(tmp_path):
     status, _, err = cli("run", str(SHOOTING), "--timeout", "500", "--set", "epsilon=lots")
     assert status == 2
-    assert err.strip() == ("error: --set epsilon=lots: option epsilon='lots' (LearningShooter):"
-                           " expected a number")
+    assert err.strip() == ("error: --set epsilon=lots: value 'lots': expected a number "
+                           "(LearningShooter reads epsilon as float in [0, 1])")
 
 
 def test_an_unknown_west_team_is_reported_at_the_option(tmp_path):

@@ -34,13 +34,15 @@ class _Spy:
 
     def __init__(self, monkeypatch: pytest.MonkeyPatch) -> None:
         self.reads: list[tuple[str, str, str, object, object, object]] = []
-        for kind in ("float", "int", "bool", "choice", "str"):
+        for kind in ("float", "int", "bool", "choice", "str", "path"):
             original = getattr(OptionReader, kind)
 
             def spy(reader, key, default=None, *args, _kind=kind, _orig=original, **kw):
                 lo = kw.get("lo", args[0] if args and _kind in ("float", "int") else None)
                 hi = kw.get("hi", args[1] if len(args) > 1 and _kind in ("float", "int") else None)
                 self.reads.append((reader.owner, key, _kind, default, lo, hi))
+                if _kind == "path":  # a file name: no default
+                    return _orig(reader, key)
                 return _orig(reader, key, default, *args, **kw)
 
             monkeypatch.setattr(OptionReader, kind, spy)
@@ -57,7 +59,7 @@ def _classes_by_name() -> dict[str, type]:
 
 
 _KIND = {"float": ("float", "number"), "int": ("int",), "bool": ("bool",),
-         "choice": ("choice",), "str": ("text",)}
+         "choice": ("choice",), "str": ("text",), "path": ("text",)}
 
 
 @pytest.mark.parametrize("scene", [SHOOTING, INTERCEPTION], ids=lambda p: p.stem)
