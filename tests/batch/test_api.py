@@ -49,10 +49,18 @@ def test_run_games_from_specs_in_any_order_of_completion(tmp_path):
     results = sorted(run_games(specs, jobs=2), key=lambda r: r.index)
     assert [r.index for r in results] == [0, 1, 2, 3]
     assert [r.west_team for r in results] == ["GoToBall", "CrashTeam", "CrashTeam", "SchemaDemo"]
-    assert results[0].ok and results[3].ok and results[0].steps == 61
-    assert {r.status for r in results[1:3]} == {"ok", "failed"}  # CrashTeam fails on one seed parity
+    # CrashTeam raises when its robot's control seed is even: so with seed 3, not with seed 2
+    assert [r.status for r in results] == ["ok", "ok", "failed", "ok"]
+    # a 3000 ms timeout at 50 ms steps: 3000/50 + 1 steps (spec §3.4), the last at 3000 ms
+    assert [(r.steps, r.sim_time_ms) for r in results] == [(61, 3000), (61, 3000), (None, None), (61, 3000)]
+    assert results[2].error.endswith(":148:50: control system CrashTeam of robot 6 raised RuntimeError in step() "
+                                     "at step 0 (t = 0 ms): boom [CrashTeam.py:9]")
     inline = sorted(run_games(specs, backend="inline"), key=lambda r: r.index)
-    assert [(r.status, r.west_score, r.goals) for r in inline] == [(r.status, r.west_score, r.goals) for r in results]
+
+    def outcome(r: GameResult) -> tuple:
+        return (r.status, r.west_score, r.east_score, r.steps, r.sim_time_ms, r.goals)
+
+    assert [outcome(r) for r in inline] == [outcome(r) for r in results]
 
 
 def test_run_games_checks_before_playing():

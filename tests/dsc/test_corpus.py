@@ -1,7 +1,7 @@
 """Golden models of real files, and a verdict for every file of the shared corpus.
 
 The corpus lives outside the repository (``../shared/corpus``); its tests are skipped when it is
-absent. The shipped stock ``robocup.dsc`` is always checked.
+absent (a failure under ``TBSIM_REQUIRE_ALL=1``). The shipped stock ``robocup.dsc`` is always checked.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ STOCK = REPO / "descriptions" / "robocup.dsc"
 CORPUS = REPO.parent / "shared" / "corpus" / "dsc"
 STOCK_TREE = REPO.parent / "shared" / "corpus" / "teambots-2.0e"
 
-needs_corpus = pytest.mark.skipif(not (CORPUS / "INDEX.tsv").exists(), reason="no ../shared/corpus")
+needs_corpus = pytest.mark.skipif(not (CORPUS / "INDEX.tsv").exists(), reason="needs ../shared: no ../shared/corpus/dsc/INDEX.tsv")
 
 
 def corpus(name: str) -> Path:
@@ -239,7 +239,7 @@ def test_every_corpus_file_gets_the_right_verdict() -> None:
     assert sum(counts.values()) == len(rows) == 152
 
 
-@pytest.mark.skipif(not STOCK_TREE.exists(), reason="no ../shared/corpus/teambots-2.0e")
+@pytest.mark.skipif(not STOCK_TREE.exists(), reason="needs ../shared: no ../shared/corpus/teambots-2.0e")
 def test_every_stock_distribution_file_parses_cleanly() -> None:
     paths = sorted(STOCK_TREE.rglob("*.dsc"))
     assert len(paths) == 15

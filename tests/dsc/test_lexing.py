@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import struct
+
 import pytest
 
 from tbsim.dsc import parse_text
@@ -78,16 +80,23 @@ def test_minus_alone_is_dropped_punctuation() -> None:
     assert bounds("--5 1 2 3") == (-5.0, 1.0, 2.0, 3.0)
 
 
-def test_accumulate_then_divide_is_not_a_decimal_parser() -> None:
-    # 17 digits: StreamTokenizer's sum rounds on the way; the result may differ from float()
-    text = "54.07152330911474"
-    v = 0.0
-    for ch in text.replace(".", ""):
-        v = v * 10 + int(ch)
-    expected_first = v / 1e14
-    assert accumulate(text) == expected_first
-    # tbsim's value is TeamBots': re-printed by Double.toString and accumulated again
-    assert read_number(text).value == accumulate(java_double_text(expected_first))
+@pytest.mark.parametrize(
+    "text, first, second",
+    [
+        # Java 17's StreamTokenizer.nval on the text, then on Double.toString of that (the two passes
+        # of TeamBots' reader, spec §2.4.3), printed by Double.toString and doubleToRawLongBits
+        ("54.07152330911474", 0x404B0927AD00C656, 0x404B0927AD00C656),  # both passes agree
+        ("94.52706955539223", 0x4057A1BB81F1C820, 0x4057A1BB81F1C820),  # 94.52706955539225
+        ("22.319578024667074", 0x403651CFDD8C7723, 0x403651CFDD8C7724),  # ...077, then ...08
+        ("30.638662033324593", 0x403EA37F5AE25375, 0x403EA37F5AE25376),  # ...596, then ...6
+    ],
+)
+def test_accumulate_then_divide_is_not_a_decimal_parser(text: str, first: int, second: int) -> None:
+    def bits(v: float) -> int:
+        return struct.unpack("<Q", struct.pack("<d", v))[0]
+
+    assert bits(accumulate(text)) == first
+    assert bits(read_number(text).value) == second
 
 
 def test_accumulate_powers_of_ten_by_repeated_multiplication() -> None:

@@ -11,6 +11,7 @@ from __future__ import annotations
 from datetime import timedelta
 from pathlib import Path
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -165,6 +166,12 @@ def _seed_files() -> list[str]:
 
 
 SEED_TEXTS = _seed_files()
+
+
+@pytest.mark.skipif(not CORPUS.is_dir(), reason="needs ../shared: ../shared/corpus/dsc is absent")
+def test_mutation_seeds_are_the_stock_file_and_seven_corpus_files() -> None:
+    """Without the corpus the property test below mutates the stock file alone; this says so."""
+    assert len(SEED_TEXTS) == 8
 
 
 @st.composite

@@ -7,7 +7,7 @@
   classes tbsim does not implement (counted separately, so the gap stays visible);
 * files the reader rejects (team lists, unfilled templates, extra arguments) are counted apart.
 
-Skipped when ``../shared/corpus`` is absent.
+Skipped when ``../shared/corpus`` is absent (a failure under ``TBSIM_REQUIRE_ALL=1``).
 """
 
 from __future__ import annotations
@@ -57,7 +57,19 @@ def _corpus_files() -> list[Path]:
     return sorted((CORPUS / "dsc").glob("*/*.dsc")) + sorted((CORPUS / "teambots-2.0e").rglob("*.dsc"))
 
 
-@pytest.mark.skipif(not CORPUS.is_dir(), reason="../shared/corpus is absent")
+def _timed_out(scene, trials: int) -> list[tuple[int, int]]:
+    """(steps, kernel time of the last step) of each trial stopped by a 5000 ms timeout, by spec
+    §3.4: the first trial runs at 0, Δ, … up to the first time ≥ T (⌈T/Δ⌉ + 1 steps); later
+    trials start at Δ, so one step fewer, ending at the same time. With no control system at all
+    the "all done" test holds vacuously, and each trial is its first step alone."""
+    dt = scene.settings.timestep
+    if not scene.robots:
+        return [(1, 0)] + [(1, dt)] * (trials - 1)
+    n = -(-5000 // dt)
+    return [(n + 1, n * dt)] + [(n, n * dt)] * (trials - 1)
+
+
+@pytest.mark.skipif(not CORPUS.is_dir(), reason="needs ../shared: ../shared/corpus is absent")
 def test_corpus_scenes_run_or_fail_with_the_unknown_class_error(capsys):
     registry = build_registry()
     counts: collections.Counter[str] = collections.Counter()
@@ -92,8 +104,9 @@ def test_corpus_scenes_run_or_fail_with_the_unknown_class_error(capsys):
             continue
         if unknown:
             problems.append(f"{rel}: ran although {unknown} are not registered")
-        elif not all(t.sim_time_ms >= 5000 or t.steps >= 1 for t in result.trials):
-            problems.append(f"{rel}: trial did not run")
+        elif [(t.steps, t.sim_time_ms) for t in result.trials] != _timed_out(scene, len(result.trials)):
+            problems.append(f"{rel}: trials ran {[(t.steps, t.sim_time_ms) for t in result.trials]} "
+                            f"(steps, ms), not the spec's {_timed_out(scene, len(result.trials))}")
         else:
             counts["loaded and ran 5000 ms"] += 1
     with capsys.disabled():

@@ -4,7 +4,7 @@ data/tan-atan-vectors.txt for both implementations, special values (±0, NaN pay
 subnormals, huge arguments) and random bit patterns equal between them.
 
 The compiled half skips when no accelerator can be built here (no compiler, or
-``TBSIM_NO_COMPILED_MATH`` set). The build machinery is tested too: the private cache, the self-test
+``TBSIM_NO_COMPILED_MATH`` set); under ``TBSIM_REQUIRE_ALL=1`` the first is a failure. The build machinery is tested too: the private cache, the self-test
 that rejects a wrong module, the refusal of a fast-math build, and the silent fallback.
 """
 
@@ -38,11 +38,15 @@ _DEFAULT_NAN_BITS = _U64.unpack(_F64.pack(math.inf - math.inf))[0]
 _NAN_BITS_COMPARABLE = _DEFAULT_NAN_BITS == 0xFFF8000000000000  # the Java vectors' x86-64 NaN
 
 COMPILED = _cbuild.load_compiled()
+#: why the compiled half cannot run: the build's own status (no compiler, or TBSIM_NO_COMPILED_MATH
+#: set, which the suite's conftest counts as a deliberate opt-out); a skip under TBSIM_REQUIRE_ALL=1
+#: otherwise fails
+NO_COMPILED = (f"opted out: {_cbuild.status}" if _cbuild.disabled_by_environment()
+               else f"no compiled fdlibm (needs a C compiler): {_cbuild.status}")
+needs_compiled = pytest.mark.skipif(COMPILED is None, reason=NO_COMPILED)
 IMPLEMENTATIONS = {
     "python": fdlibm_py,
-    "compiled": pytest.param(
-        COMPILED, marks=pytest.mark.skipif(COMPILED is None, reason=f"no compiled fdlibm: {_cbuild.status}")
-    ),
+    "compiled": pytest.param(COMPILED, marks=needs_compiled),
 }
 
 
@@ -75,7 +79,7 @@ SPEC_CASES: dict[str, tuple[int, Callable[[ModuleType, float, float, float], flo
 }
 
 
-@pytest.mark.skipif(not SPEC_VECTORS.is_file(), reason=f"{SPEC_VECTORS} not found")
+@pytest.mark.skipif(not SPEC_VECTORS.is_file(), reason=f"needs ../shared: {SPEC_VECTORS} not found")
 @pytest.mark.parametrize("impl", list(IMPLEMENTATIONS.values()), ids=list(IMPLEMENTATIONS))
 @pytest.mark.parametrize("name", list(SPEC_CASES))
 def test_every_spec_vector_row_matches_java_bits(impl: ModuleType, name: str) -> None:
@@ -111,7 +115,7 @@ SPECIAL_ARGUMENTS = [
 ]
 
 
-@pytest.mark.skipif(COMPILED is None, reason="no compiled fdlibm here")
+@needs_compiled
 @pytest.mark.parametrize("name", [n for n in FUNCTIONS if n != "atan2"])
 def test_compiled_equals_python_on_special_values(name: str) -> None:
     c, p = getattr(COMPILED, name), getattr(fdlibm_py, name)
@@ -120,7 +124,7 @@ def test_compiled_equals_python_on_special_values(name: str) -> None:
             assert _bits(c(a)) == _bits(p(a)), f"{name}({a!r}) [{_bits(a):016x}]"
 
 
-@pytest.mark.skipif(COMPILED is None, reason="no compiled fdlibm here")
+@needs_compiled
 def test_compiled_atan2_equals_python_on_all_pairs_of_special_values() -> None:
     args = SPECIAL_ARGUMENTS + [-x for x in SPECIAL_ARGUMENTS]
     for y in args:
@@ -128,7 +132,7 @@ def test_compiled_atan2_equals_python_on_all_pairs_of_special_values() -> None:
             assert _bits(COMPILED.atan2(y, x)) == _bits(fdlibm_py.atan2(y, x)), f"atan2({y!r}, {x!r})"
 
 
-@pytest.mark.skipif(COMPILED is None, reason="no compiled fdlibm here")
+@needs_compiled
 def test_compiled_documented_special_results() -> None:
     c = COMPILED
     assert _bits(c.sin(-0.0)) == _bits(-0.0) and _bits(c.tan(-0.0)) == _bits(-0.0)
@@ -151,7 +155,7 @@ any_double = st.integers(min_value=0, max_value=2**64 - 1).map(_f)
 angle = st.floats(min_value=-1e7, max_value=1e7)
 
 
-@pytest.mark.skipif(COMPILED is None, reason="no compiled fdlibm here")
+@needs_compiled
 @pytest.mark.parametrize("name", [n for n in FUNCTIONS if n != "atan2"])
 @given(st.one_of(any_double, angle))
 @settings(max_examples=1500, deadline=None)
@@ -159,14 +163,14 @@ def test_compiled_equals_python_on_random_doubles(name: str, x: float) -> None:
     assert _bits(getattr(COMPILED, name)(x)) == _bits(getattr(fdlibm_py, name)(x))
 
 
-@pytest.mark.skipif(COMPILED is None, reason="no compiled fdlibm here")
+@needs_compiled
 @given(st.one_of(any_double, angle), st.one_of(any_double, angle))
 @settings(max_examples=3000, deadline=None)
 def test_compiled_atan2_equals_python_on_random_doubles(y: float, x: float) -> None:
     assert _bits(COMPILED.atan2(y, x)) == _bits(fdlibm_py.atan2(y, x))
 
 
-@pytest.mark.skipif(COMPILED is None, reason="no compiled fdlibm here")
+@needs_compiled
 def test_compiled_equals_python_next_to_multiples_of_half_pi() -> None:
     """Where the reduction cancels (fdlibm's second and third rounds), up to 2^19·π/2 and beyond."""
     for n in [*range(1, 200), 1000, 4096, 65535, 333333, 524287, 524288, 700000, 2**30, 2**50]:
@@ -193,12 +197,15 @@ def test_self_test_rejects_a_module_one_ulp_off() -> None:
 
 
 def test_implementation_reports_what_fdlibm_exports() -> None:
-    assert jmath.implementation() == fdlibm.IMPLEMENTATION
-    if COMPILED is not None and not _cbuild.disabled_by_environment():
+    if _cbuild.disabled_by_environment():
+        assert (jmath.implementation(), COMPILED) == ("python", None)
+        assert fdlibm.sin is fdlibm_py.sin and fdlibm.atan2 is fdlibm_py.atan2
+    elif COMPILED is not None:
         assert jmath.implementation() == "compiled"
         assert type(fdlibm.sin).__name__ == "builtin_function_or_method"
-    elif fdlibm.IMPLEMENTATION == "python":
-        assert fdlibm.sin is fdlibm_py.sin
+        assert fdlibm.sin is not fdlibm_py.sin
+    else:  # no compiler: the silent fallback
+        assert jmath.implementation() == "python" and fdlibm.sin is fdlibm_py.sin
 
 
 def _run(code: str, **env: str) -> subprocess.CompletedProcess[str]:
@@ -223,7 +230,7 @@ def test_unusable_cache_directory_falls_back_silently(tmp_path: Path) -> None:
     assert out.stdout.split() == ["python", repr(fdlibm_py.sin(1.0))]
 
 
-@pytest.mark.skipif(COMPILED is None, reason="no C compiler for a fresh build")
+@needs_compiled
 def test_fresh_build_goes_to_a_private_keyed_cache_then_loads_from_it(tmp_path: Path,
                                                                       monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
@@ -237,7 +244,7 @@ def test_fresh_build_goes_to_a_private_keyed_cache_then_loads_from_it(tmp_path: 
     assert _cbuild.load_compiled() is not None and _cbuild.status.startswith("compiled: cached ")
 
 
-@pytest.mark.skipif(COMPILED is None, reason="no C compiler for a fresh build")
+@needs_compiled
 def test_fast_math_build_is_refused_and_falls_back(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     monkeypatch.setattr(_cbuild, "CFLAGS", ("-O2", "-ffast-math"))
@@ -246,7 +253,7 @@ def test_fast_math_build_is_refused_and_falls_back(tmp_path: Path, monkeypatch: 
     assert list((tmp_path / "tbsim").iterdir()) == []  # the temporary output is removed
 
 
-@pytest.mark.skipif(COMPILED is None, reason="no C compiler for a fresh build")
+@needs_compiled
 def test_a_module_failing_its_self_test_is_discarded_and_not_rebuilt(tmp_path: Path,
                                                                     monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
@@ -259,7 +266,7 @@ def test_a_module_failing_its_self_test_is_discarded_and_not_rebuilt(tmp_path: P
 
 
 
-@pytest.mark.skipif(COMPILED is None, reason="no C compiler for a fresh build")
+@needs_compiled
 def test_a_damaged_cached_module_is_rebuilt(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     assert _cbuild.load_compiled() is not None

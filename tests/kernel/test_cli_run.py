@@ -28,14 +28,14 @@ def test_json_is_exactly_one_object_with_the_documented_keys():
 
 
 def test_plain_output_prints_goal_lines_then_the_score(tmp_path):
-    proc = tbsim("run", STOCK, "--seed", "3", "--timeout", "100000", "--fast")
-    assert proc.returncode == 0
+    """The stock game to just past its second goal: Java (stock-teams §10.2, fdlibm run) scores
+    West at 384 100 ms and 538 800 ms and ends 2:0, so exactly two goal lines, then the score."""
+    proc = tbsim("run", STOCK, "--seed", "3", "--timeout", "540000")
+    assert proc.returncode == 0, proc.stderr
     lines = proc.stdout.splitlines()
-    assert lines[-1].startswith("trial 1: 2001 steps, 100000 ms simulated (seed 3, fast math")
-    assert lines[-2].startswith("West ") and lines[-2].endswith(" East")  # the soccer plugin's line
-    for line in lines[:-2]:
-        w, e = line.split()
-        assert w.isdigit() and e.isdigit()
+    assert lines[:3] == ["1 0", "2 0", "West 2 - 0 East"]
+    assert lines[3].startswith("trial 1: 10801 steps, 540000 ms simulated (seed 3, exact math")
+    assert len(lines) == 4
 
 
 def test_quiet_prints_nothing():

@@ -163,7 +163,9 @@ def test_unknown_class_is_reported_at_its_position_with_suggestions():
     s = scene(west="SchemaDemoo")
     with pytest.raises(TbsimError) as err:
         Kernel(s).run()
-    assert err.value.pos.line == 7 and "SchemaDemo" in err.value.message
+    # the message always echoes 'SchemaDemoo', so the suggestion is pinned by its own words
+    assert (err.value.pos.line, err.value.pos.col) == (7, 50)
+    assert "did you mean 'SchemaDemo'" in err.value.message
 
 
 def test_controller_exception_names_robot_controller_and_step():

@@ -10,7 +10,9 @@ from tbsim.errors import TbsimError
 from tbsim.experiments.runner import LearningRunSpec, execute_run
 from tbsim.scenarios.referee import EpisodeReferee
 
-from paperkit import INTERCEPTION, SHOOTING, run_episodes
+from tbsim.controllers.learning import store
+
+from paperkit import INTERCEPTION, SHOOTING, run_episodes, start
 
 LEARN = ["--alpha", "0.05", "--episodes", "6", "--runs", "2", "--seed", "11", "--quiet"]
 
@@ -84,8 +86,14 @@ def test_saved_weights_load_into_tbsim_run_and_are_checked(tmp_path, capsys) -> 
     assert main(["learn", INTERCEPTION, "--alpha", "0.05", "--episodes", "3", "--seed", "1",
                  "--quiet", "--out", str(out)]) == 0
     weights = out / "runs" / "run000.npz"
-    recs = run_episodes(INTERCEPTION, 2, seed=1, load_weights=weights, learning="false")
-    assert len(recs) == 2
+    saved = np.load(weights)["weights"]
+    assert np.count_nonzero(saved) > 0  # three learning episodes moved them off zero
+    kernel, _, ref = start(INTERCEPTION, 1, episodes=2, load_weights=weights, learning="false")
+    (_, learner), = store.items(kernel.context)
+    assert np.array_equal(learner.agent.weights, saved)  # the file's weights, not a fresh agent's
+    kernel.run_trial()
+    assert len(ref.records) == 2
+    assert np.array_equal(learner.agent.weights, saved)  # learning=false: played, not changed
     with pytest.raises(TbsimError, match="load_weights"):
         run_episodes(SHOOTING, 1, seed=1, load_weights=weights)
 

@@ -18,7 +18,6 @@ from pathlib import Path
 
 import pytest
 
-from tbsim import jmath
 
 REPO = Path(__file__).resolve().parents[2]
 STOCK_DSC = REPO / "descriptions" / "robocup.dsc"
@@ -64,13 +63,6 @@ class Broken(ControlSystem):
         robot.set_speed(ts, 1.0)
         return OK
 '''
-
-
-@pytest.fixture(autouse=True)
-def _restore_math_mode():
-    before = jmath.mode()
-    yield
-    jmath.use(before)
 
 
 @pytest.fixture

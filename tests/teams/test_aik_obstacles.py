@@ -41,26 +41,26 @@ def test_compare_and_merge():
     assert (a.left, a.right) == (0.5, 0.0)
     left_one = Obstacle(1.5, 1.2)
     right_one = Obstacle(-1.0, -1.3)
-    assert compare(left_one, right_one) in (1, -1)
-    assert compare(left_one, right_one) == -compare(right_one, left_one)
+    # Java (AIKHomoG.Obstacle.compare, run on TeamBots 2.0e): -1 one way, 1 the other
+    assert compare(left_one, right_one) == -1
+    assert compare(right_one, left_one) == 1
 
 
 def test_list_insertion_duplicates_elements_as_the_original():
+    """Java's ObstacleList.add on these three (TeamBots 2.0e AIKHomoG, run through a probe that
+    prints the list by identity after each add): {second first}, then {second third first first}:
+    the shifting insertElementAt duplicates ``first`` and nothing removes the copy."""
     first = Obstacle(-1.0, -1.3)
-    obstacles = [first]
     second = Obstacle(1.5, 1.2)
-    c = compare(second, first)
-    list_add(obstacles, second)
-    if c < 0:
-        # insertion of `first` after itself, then slot 0 overwritten by the new one
-        assert obstacles == [second, first]
-    else:
-        assert obstacles == [first, second]
     third = Obstacle(0.2, 0.1)
-    before = len(obstacles)
+    obstacles = [first]
+    assert compare(second, first) == -1
+    list_add(obstacles, second)
+    # insertion of `first` after itself, then slot 0 overwritten by the new one
+    assert [id(o) for o in obstacles] == [id(second), id(first)]
+    assert (compare(third, second), compare(third, first)) == (1, -1)
     list_add(obstacles, third)
-    assert len(obstacles) >= before + 1
-    assert all(isinstance(o, Obstacle) for o in obstacles)
+    assert [id(o) for o in obstacles] == [id(second), id(third), id(first), id(first)]
 
 
 def test_list_merge_removes_by_identity():

@@ -26,12 +26,15 @@ DEFAULT_GAMES = {
 ALL_GAMES = os.environ.get("TBSIM_QUICK_REFERENCE_GAMES", "") in ("", "0")
 
 
-def _params():
+def _params() -> list:
+    """A list, not a generator: pytest 10 refuses non-Collection argvalues."""
+    params = []
     for key in GAME_RESULTS:
         marks = [pytest.mark.slow]
         if key not in DEFAULT_GAMES and not ALL_GAMES:
-            marks.append(pytest.mark.skip(reason="TBSIM_QUICK_REFERENCE_GAMES is set"))
-        yield pytest.param(key, id=f"{key[0]}-vs-{key[1]}-seed{key[2]}", marks=marks)
+            marks.append(pytest.mark.skip(reason="opted out: TBSIM_QUICK_REFERENCE_GAMES is set"))
+        params.append(pytest.param(key, id=f"{key[0]}-vs-{key[1]}-seed{key[2]}", marks=marks))
+    return params
 
 
 @pytest.mark.parametrize("key", _params())
