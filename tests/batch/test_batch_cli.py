@@ -16,7 +16,7 @@ import pytest
 from tbsim.cli import main
 
 sys.path.insert(0, str(Path(__file__).parent))
-from teamkit import ROBOCUP, team_dir  # noqa: E402
+from teamkit import ROBOCUP, gate_team_dir, team_dir  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 OUTCOME = ("run", "seed", "west_team", "east_team", "west_score", "east_score", "steps",
@@ -69,22 +69,33 @@ def test_resume_skips_finished_rows_and_cuts_a_torn_line(tmp_path, capsys):
 
 
 def test_sigkill_then_resume(tmp_path):
+    """Games of seed ≥ 3 wait on a gate file, so the kill always lands with seeds 1 and 2 written
+    and the rest unplayed (no race with a fast machine); the resumed run plays only 3-6."""
     out = tmp_path / "k.csv"
-    cmd = [sys.executable, "-m", "tbsim", "batch", ROBOCUP, "--seeds", "1-6", *BASIC,
+    gate = tmp_path / "gate"
+    cmd = [sys.executable, "-m", "tbsim", "batch", ROBOCUP, "--seeds", "1-6", "--west", "GateTeam",
+           "--east", "BasicTeam", "--timeout", "30000", "--path", gate_team_dir(tmp_path, gate),
            "--jobs", "2", "--out", str(out)]
-    proc = subprocess.Popen(cmd, cwd=REPO, start_new_session=True,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline and (not out.exists() or len(out.read_text().splitlines()) < 2):
-        time.sleep(0.05)
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait()
-    partial = out.read_text().splitlines()
-    assert 2 <= len(partial) < 7
+    log = tmp_path / "first-run.log"
+    with open(log, "wb") as err:
+        proc = subprocess.Popen(cmd, cwd=REPO, start_new_session=True, stdout=subprocess.DEVNULL, stderr=err)
+    try:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and proc.poll() is None and \
+                (not out.exists() or len(out.read_text().splitlines()) < 3):
+            time.sleep(0.05)
+        assert proc.poll() is None, log.read_text()
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    partial = rows(out)
+    assert sorted(r["seed"] for r in partial) == ["1", "2"]  # seeds 3-6 were held at the gate
+    gate.write_text("open")
     assert subprocess.run(cmd, cwd=REPO, capture_output=True).returncode == 0
     final = rows(out)
-    assert [r["seed"] for r in final] == ["1", "2", "3", "4", "5", "6"]
-    assert all(r["status"] == "ok" for r in final)
+    assert sorted(r["seed"] for r in final) == ["1", "2", "3", "4", "5", "6"]
+    assert all(r["status"] == "ok" and r["steps"] == "601" for r in final)  # 30000/50 + 1 (§3.4)
+    assert final[:2] == partial  # the games played before the kill were kept, not replayed
 
 
 def test_a_raising_team_is_a_failed_row_and_the_batch_goes_on(tmp_path, capsys):

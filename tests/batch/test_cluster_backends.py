@@ -1,4 +1,8 @@
-"""dask and ray backends against a local cluster (skipped when the extra is not installed)."""
+"""The dask backend against a local cluster (dask[distributed] is a test extra).
+
+The ray backend has no test here: ray is too heavy for the test extras, and a test that always
+skips pins nothing. Its code path is the same ``run_tasks`` contract the dask test checks.
+"""
 
 from __future__ import annotations
 
@@ -18,9 +22,6 @@ BACKENDS = [
     pytest.param("dask", marks=pytest.mark.skipif(
         __import__("importlib").util.find_spec("distributed") is None,
         reason="dask[distributed] not installed (extra: tbsim[dask])")),
-    pytest.param("ray", marks=pytest.mark.skipif(
-        __import__("importlib").util.find_spec("ray") is None,
-        reason="ray not installed (extra: tbsim[ray])")),
 ]
 
 

@@ -25,8 +25,9 @@ def test_sarsa_example_matches_the_native_run(monkeypatch, capsys):
     assert "episodes    10-   19" in out and "identical returns" in out
 
 
-def test_dqn_example(monkeypatch, capsys):
-    pytest.importorskip("stable_baselines3")
-    run_example("train_shooter_dqn.py", ["--timesteps", "1200", "--eval-episodes", "3"],
-                monkeypatch)
-    assert "greedy DQN mean return" in capsys.readouterr().out
+def test_dqn_example_is_valid_python() -> None:
+    """The Stable-Baselines3 example is not run (SB3 and torch are too heavy for the test extras;
+    an always-skipping run pinned nothing): it must at least compile."""
+    source = (EXAMPLES / "train_shooter_dqn.py").read_text(encoding="utf-8")
+    compile(source, "train_shooter_dqn.py", "exec")
+    assert "stable_baselines3" in source

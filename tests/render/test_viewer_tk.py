@@ -1,5 +1,9 @@
 """The Tk viewer on a virtual display (Xvfb): driven through its own methods, and by X key events
-with xdotool where it is installed. Skipped cleanly where tkinter or Xvfb is missing."""
+with xdotool. Skipped where tkinter, Xvfb, xdotool or ImageMagick is missing (a failure under
+``TBSIM_REQUIRE_ALL=1``).
+
+Pacing is checked against a fake clock handed to the viewer's Playback, with the viewer's own
+``tick`` called by the test: no assertion depends on how fast this machine is."""
 
 from __future__ import annotations
 
@@ -27,9 +31,22 @@ def pump(root, seconds: float) -> None:
             time.sleep(0.002)
 
 
+class FakeClock:
+    """Wall time that moves only when told to, plus a fixed cost per reading (as in test_playback)."""
+
+    def __init__(self, per_read: float = 0.0) -> None:
+        self.t = 100.0
+        self.per_read = per_read
+
+    def __call__(self) -> float:
+        self.t += self.per_read
+        return self.t
+
+
 @pytest.fixture
 def viewer_for(xdisplay):
-    """``viewer_for(path, *cli_options, speed="1")`` -> a Viewer with dialogs off; closed afterwards."""
+    """``viewer_for(path, *cli_options, speed="1", clock=None)`` -> a Viewer with dialogs off (its
+    Playback on ``clock`` when given); closed afterwards."""
     from tbsim.cli import build_parser
     from tbsim.commands.view import kernel_factory
     from tbsim.render.playback import Playback, parse_speed
@@ -37,9 +54,9 @@ def viewer_for(xdisplay):
 
     made = []
 
-    def make(path: str, *options: str, speed: str = "1"):
+    def make(path: str, *options: str, speed: str = "1", clock=None):
         args = build_parser().parse_args(["view", path, *options])
-        pb = Playback(kernel_factory(args), speed=parse_speed(speed))
+        pb = Playback(kernel_factory(args), speed=parse_speed(speed), clock=clock or time.monotonic)
         v = Viewer(pb, root=open_root(), dialogs=False, size=(640, 376),
                    open_scene=lambda p: kernel_factory(args, p))
         made.append(v)
@@ -65,16 +82,19 @@ def test_opens_paused_and_draws_the_scene(viewer_for, small_scene):
 
 
 def test_start_runs_in_real_time_and_pause_stops(viewer_for, small_scene):
-    v = viewer_for(small_scene(timeout=100000))
+    clock = FakeClock()
+    v = viewer_for(small_scene(timeout=100000), clock=clock)
     v.start()
     assert v.run_button.cget("text") == "Pause"
-    pump(v.root, 1.0)
-    steps = v.playback.kernel.steps
-    assert 12 <= steps <= 24  # ×1 at 50 ms steps: about 20 a second
+    ran = []
+    for _ in range(4):  # one fake wall second in quarters: ×1 at 50 ms steps is 20 steps a second
+        clock.t += 0.25  # (exact in binary, so no step is lost to rounding)
+        ran.append(v.tick())
+    assert ran == [5] * 4 and v.playback.kernel.steps == 20
     v.pause()
-    pump(v.root, 0.3)
-    assert v.playback.kernel.steps == steps
-    assert "paused" in v.status.get() and f"step {steps}" in v.status.get()
+    clock.t += 5.0
+    assert v.tick() == 0 and v.playback.kernel.steps == 20
+    assert "paused" in v.status.get() and "step 20" in v.status.get()
 
 
 def test_single_step_and_restart(viewer_for, small_scene):
@@ -86,22 +106,20 @@ def test_single_step_and_restart(viewer_for, small_scene):
     assert v.playback.kernel.steps == 0 and not v.playback.running
 
 
-def test_fastest_stays_responsive(viewer_for, small_scene):
-    v = viewer_for(small_scene(timeout=10**9), speed="max")  # cheap teams: it must not end
-    v.start()
-    gaps = []
-    import _tkinter
+def test_fastest_runs_one_budgeted_slice_per_tick_and_redraws(viewer_for, small_scene):
+    """"Fastest" must hand the event loop back: each tick stops once STEP_BUDGET_S of (fake) wall
+    time is spent, redraws, and re-arms itself after Tk's idle work (repaint, input)."""
+    from tbsim.render.tk import STEP_BUDGET_S
 
-    last = time.monotonic()
-    deadline = last + 1.0
-    while time.monotonic() < deadline:
-        v.root.tk.dooneevent(_tkinter.DONT_WAIT)
-        now = time.monotonic()
-        gaps.append(now - last)
-        last = now
-    assert v.playback.running and v.playback.kernel.steps > 100  # far above 20 a second
-    assert max(gaps) < 0.25  # the event loop is never held for long
-    assert v.frames_drawn > 5  # and the picture keeps being redrawn
+    clock = FakeClock(per_read=0.004)  # every clock reading costs 4 ms: 10 steps fill 40 ms
+    v = viewer_for(small_scene(timeout=10**9), speed="max", clock=clock)  # it must not end
+    assert STEP_BUDGET_S == 0.040
+    v.start()
+    frames = v.frames_drawn
+    assert [v.tick() for _ in range(3)] == [10, 10, 10]
+    assert v.playback.running and v.playback.kernel.steps == 30
+    assert v.frames_drawn == frames + 3
+    assert v._after is not None  # the next slice is scheduled, not run inline
 
 
 def test_view_toggles_add_labels_and_trails(viewer_for, small_scene):
@@ -135,11 +153,12 @@ def test_speed_control(viewer_for, small_scene):
 
 
 def test_a_controller_error_is_shown_not_raised(viewer_for, small_scene, broken_team):
-    v = viewer_for(small_scene(east="Broken"), "--path", broken_team(step=3), speed="max")
+    clock = FakeClock()  # frozen: one "fastest" tick runs until something stops it
+    v = viewer_for(small_scene(east="Broken"), "--path", broken_team(step=3), speed="max", clock=clock)
     v.start()
-    pump(v.root, 0.5)
+    assert v.tick() == 2  # steps 1 and 2 ran; the robots' third step raised
     assert v.playback.error is not None and not v.playback.running
-    assert "deliberate failure" in v.status.get() or "Broken" in v.status.get()
+    assert "deliberate failure" in v.status.get()
     assert str(v.run_button.cget("state")) == "disabled"
     v.restart()
     assert v.playback.error is None and str(v.run_button.cget("state")) == "normal"
@@ -158,10 +177,10 @@ def test_file_open(viewer_for, small_scene, tmp_path):
 
 
 def test_the_run_plays_to_the_end(viewer_for, small_scene):
-    v = viewer_for(small_scene(timeout=500), speed="max")
+    v = viewer_for(small_scene(timeout=500), speed="max", clock=FakeClock())
     v.start()
-    pump(v.root, 0.5)
-    assert v.playback.finished
+    assert v.tick() == 11  # 500/50 + 1 steps (spec §3.4), then the run stops by itself
+    assert v.playback.finished and not v.playback.running
     assert "finished" in v.status.get() and "t = 0.50 s" in v.status.get()
 
 
