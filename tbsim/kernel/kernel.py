@@ -14,7 +14,7 @@ from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 from tbsim import jmath
-from tbsim.errors import TbsimError
+from tbsim.errors import SourcePos, TbsimError
 from tbsim.kernel.context import RunContext
 from tbsim.kernel.control import DONE
 from tbsim.kernel.loader import build_world, controller_error
@@ -80,10 +80,11 @@ class Kernel:
         self.trials = max(1, n)
         self.options = dict(options or {})
         if self.timestep <= 0:
+            pos = scene.settings_pos("timestep") if hasattr(scene, "settings_pos") else None
             raise TbsimError(
                 f"timestep is {self.timestep} ms: it must be positive "
                 "(TeamBots would loop forever without advancing time)",
-                scene.settings_pos("timestep") if hasattr(scene, "settings_pos") else None,
+                pos, scene.source_line(pos) if pos is not None else None,
             )
         if seed is None:
             self._next_seed = -1
@@ -244,10 +245,14 @@ class Kernel:
         trial's world is built, after every step, and after its last step (before trial_end()).
         """
         if self.timeout <= 0:
+            # at the timeout statement that disables it (shown), else at the top of the file
+            pos = getattr(self.scene, "settings_pos", lambda name: None)("timeout")
+            line = self.scene.source_line(pos) if pos is not None else None
+            if pos is None and getattr(self.scene, "path", None):
+                pos = SourcePos(self.scene.path, 1, 1)
             raise TbsimError(
-                f"{self.scene.path}: the scene sets no timeout, so a headless run would never end "
-                "(TeamBots would run forever); pass --timeout MS"
-            )
+                f"timeout is {self.timeout} ms: the scene sets no timeout, so a headless run would "
+                "never end (TeamBots would run forever); pass --timeout MS", pos, line)
         try:
             while self.in_trial or self.trial + 1 < self.trials:
                 if not self.in_trial:

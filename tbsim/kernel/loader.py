@@ -62,6 +62,16 @@ def controller_error(
     )
 
 
+def _input_error(scene: "Scene", e: "RobotEntity", exc: TbsimError) -> TbsimError:
+    """A control system refusing its input (a bad ``--set`` option, a missing weights file) with
+    tbsim's own error: the user's mistake (exit 2), shown at the robot's control class unless it
+    has a position of its own, never as the control system's crash."""
+    if isinstance(exc, ControllerError) or exc.pos is not None:
+        return exc
+    return TbsimError(exc.message, e.control_pos,
+                      _source_line(scene, e.control_pos))
+
+
 def _source_line(scene: "Scene", pos: SourcePos | None) -> str | None:
     """The line ``pos`` points at, from the text the scene was parsed from (no file is read)."""
     return scene.source_line(pos)
@@ -119,6 +129,8 @@ def build_world(
             controller.options = dict(ctl_options)
             try:
                 controller.init()
+            except TbsimError as exc:
+                raise _input_error(scene, e, exc) from None
             except Exception as exc:
                 raise controller_error(e, ident, exc, "init") from exc
             world.objects.append(robot)
@@ -161,6 +173,8 @@ def build_world(
     for controller, e in robot_lines:
         try:
             controller.configure()
+        except TbsimError as exc:
+            raise _input_error(scene, e, exc) from None
         except Exception as exc:
             raise controller_error(e, controller.robot.id, exc, "configure") from exc
     return world, next_seed
