@@ -108,11 +108,13 @@ def prepare(specs: Iterable[RunSpec], *, warn: Any = None) -> list[PreparedRun]:
     scene so that workers do not parse the file again.
     """
     from tbsim import dsc, jmath
+    from tbsim.errors import raise_all
+    from tbsim.kernel.loader import unresolved_classes
     from tbsim.plugins import build_registry, make_plugin_manager
 
     scenes: dict[str, Any] = {}
     registries: dict[tuple[str, ...], Any] = {}
-    checked: set[tuple[tuple[str, ...], str]] = set()
+    checked: set[tuple[Any, ...]] = set()
     out = []
     for spec in specs:
         if spec.math not in jmath.MODES:
@@ -129,10 +131,10 @@ def prepare(specs: Iterable[RunSpec], *, warn: Any = None) -> list[PreparedRun]:
         if spec.paths not in registries:
             registries[spec.paths] = build_registry(make_plugin_manager(), paths=spec.paths)
         registry = registries[spec.paths]
-        for robot in scene.robots:
-            if (spec.paths, robot.control_class) not in checked:
-                registry.resolve("control", robot.control_class, robot.control_pos)
-                checked.add((spec.paths, robot.control_class))
+        key = (spec.paths, id(base), spec.west, spec.east)
+        if key not in checked:  # every class, as `tbsim run` checks them, before any game plays
+            raise_all(unresolved_classes(scene, registry))
+            checked.add(key)
         timeout = scene.settings.timeout if spec.timeout is None else int(spec.timeout)
         if timeout <= 0:
             raise TbsimError(f"{spec.label}: the scene sets no timeout, so its games would never end; "
