@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import math
-
 from tbsim.controllers.soccer.aik_obstacles import (
     CLEARANCE,
     NEAR,
@@ -79,11 +77,16 @@ def test_near_player_makes_a_wide_obstacle_and_free_direction_takes_an_edge():
     goal = Vec2(1.0, 0.0)
     player = Vec2(0.1, 0.0)  # centre 10 cm ahead, inside the clearance
     o = new_obstacle(goal, player)
-    # cross(goal, player) = 0 ≥ 0: edges at p.t ± WIDE, left from the + side
-    assert math.isclose(o.left, WIDE) and math.isclose(o.right, -WIDE)
+    # cross(goal, player) = 0 ≥ 0: edges at p.t ± WIDE, left from the + side. The literals are
+    # Java's (AIKHomoG.Obstacle(goal, p, 0.06, 0.06) on TeamBots 2.0e, OpenJDK 17 with fdlibm
+    # everywhere), bit for bit
+    assert (o.left, o.right) == (WIDE, -WIDE) == (1.7278759594743864, -1.7278759594743864)
     heading, obstacles = free_direction(goal, 0.3, [player], [])
-    assert len(obstacles) == 1
-    assert heading in (obstacles[0].left, obstacles[0].right)
+    # the opponent's surface vector becomes its centre (r + 0.06 = 0.16, outside the clearance):
+    # Java's obstacle for that centre, and getFreeDirection's choice, its left edge (angle 0.0
+    # from the goal direction against 0.7188299996216243 to the right edge)
+    assert [(ob.left, ob.right) for ob in obstacles] == [(8.572527594031464e-16, -0.7188299996216244)]
+    assert heading == 8.572527594031464e-16
 
 
 def test_far_player_behind_me_is_ignored():
