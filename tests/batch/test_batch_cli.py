@@ -95,7 +95,8 @@ def test_sigkill_then_resume(tmp_path):
     final = rows(out)
     assert sorted(r["seed"] for r in final) == ["1", "2", "3", "4", "5", "6"]
     assert all(r["status"] == "ok" and r["steps"] == "601" for r in final)  # 30000/50 + 1 (§3.4)
-    assert final[:2] == partial  # the games played before the kill were kept, not replayed
+    by_seed = {r["seed"]: r for r in final}
+    assert [by_seed[r["seed"]] for r in partial] == partial  # kept as written (wall time too): not replayed
 
 
 def test_a_raising_team_is_a_failed_row_and_the_batch_goes_on(tmp_path, capsys):
