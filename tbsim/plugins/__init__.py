@@ -36,6 +36,7 @@ BUILTIN_PLUGINS = (
     "tbsim.forage.builtins",
     "tbsim.ctf.builtins",
     "tbsim.network.builtins",
+    "tbsim.cye.builtins",
     "tbsim.controllers.soccer.stock",
     "tbsim.controllers.forage.stock",
     "tbsim.roads.builtins",
@@ -44,6 +45,7 @@ BUILTIN_PLUGINS = (
     "tbsim.controllers.walls.stock",
     "tbsim.controllers.ctf.stock",
     "tbsim.controllers.network.stock",
+    "tbsim.controllers.cye.stock",
     "tbsim.controllers.learning.plugin",
 )
 
