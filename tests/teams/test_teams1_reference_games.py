@@ -33,7 +33,7 @@ def _params():
         quick = g["seed"] == 1 and g["east"] == "SchemaDemo"
         marks = [pytest.mark.slow]
         if not quick and not ALL_GAMES:
-            marks.append(pytest.mark.skip(reason="TBSIM_QUICK_REFERENCE_GAMES is set"))
+            marks.append(pytest.mark.skip(reason="opted out: TBSIM_QUICK_REFERENCE_GAMES is set"))
         yield pytest.param(g, id=f"{g['west']}-vs-{g['east']}-seed{g['seed']}", marks=marks)
 
 

@@ -28,7 +28,7 @@ def _params():
         marks = [pytest.mark.slow]
         self_play = g["west_team"] == g["east_team"]
         if self_play and g["seed"] != 1 and not ALL:
-            marks.append(pytest.mark.skip(reason="self-play seeds 2-5 need TBSIM_ALL_TEAMS2_GAMES=1"))
+            marks.append(pytest.mark.skip(reason="opted out: self-play seeds 2-5 run with TBSIM_ALL_TEAMS2_GAMES=1"))
         yield pytest.param(key, id=key, marks=marks)
 
 
