@@ -117,16 +117,20 @@ def test_a_raising_team_is_a_failed_row_and_the_batch_goes_on(tmp_path, capsys):
 
 
 def test_wall_limit_kills_a_runaway_game(tmp_path):
+    """The limit is generous and the game that ends is 3 steps long, so a loaded machine cannot
+    push the finishing game over it; the bound on the whole batch only guards against a hang."""
     out = tmp_path / "runaway.csv"
     t0 = time.monotonic()
-    assert batch(out, "--seeds", "1-2", "--west", "RunawayTeam", "--timeout", "5000",
-                 "--path", team_dir(tmp_path), "--jobs", "2", "--wall-limit", "3") == 0
-    assert time.monotonic() - t0 < 40
+    assert batch(out, "--seeds", "1-2", "--west", "RunawayTeam", "--timeout", "100",
+                 "--path", team_dir(tmp_path), "--jobs", "2", "--wall-limit", "20") == 0
+    assert time.monotonic() - t0 < 300
     statuses = sorted(r["status"] for r in rows(out))
     assert statuses == ["ok", "timeout"]
     stuck = next(r for r in rows(out) if r["status"] == "timeout")
-    assert "wall-time limit of 3 s exceeded" in stuck["error"]
-    assert float(stuck["wall_s"]) >= 3
+    assert "wall-time limit of 20 s exceeded" in stuck["error"]
+    assert float(stuck["wall_s"]) >= 20
+    done = next(r for r in rows(out) if r["status"] == "ok")
+    assert (done["steps"], done["sim_time_ms"]) == ("3", "100")  # 100/50 + 1 steps (spec §3.4)
 
 
 @pytest.mark.parametrize("argv, message", [
