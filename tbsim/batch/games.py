@@ -113,11 +113,13 @@ def prepare(specs: Iterable[RunSpec], *, warn: Any = None) -> list[PreparedRun]:
     scene so that workers do not parse the file again.
     """
     from tbsim import dsc, jmath
+    from tbsim.errors import raise_all
+    from tbsim.kernel.loader import unresolved_classes
     from tbsim.plugins import build_registry, make_plugin_manager
 
     scenes: dict[str, Any] = {}
     registries: dict[tuple[str, ...], Any] = {}
-    checked: set[tuple[tuple[str, ...], str]] = set()
+    checked: set[tuple[Any, ...]] = set()
     out = []
     for spec in specs:
         if spec.math not in jmath.MODES:
@@ -134,18 +136,16 @@ def prepare(specs: Iterable[RunSpec], *, warn: Any = None) -> list[PreparedRun]:
         if spec.paths not in registries:
             registries[spec.paths] = build_registry(make_plugin_manager(), paths=spec.paths)
         registry = registries[spec.paths]
-        given = {name: side for side, name in (("east", spec.east), ("west", spec.west)) if name}
-        for robot in scene.robots:
-            if (spec.paths, robot.control_class) not in checked:
-                side = given.get(robot.control_class)
-                try:  # a name given by --west/--east is reported there, not at a robot line
-                    registry.resolve("control", robot.control_class,
-                                     None if side else robot.control_pos)
-                except TbsimError as exc:
-                    if side is None:
-                        raise
-                    raise TbsimError(f"--{side} {robot.control_class}: {exc.message}") from None
-                checked.add((spec.paths, robot.control_class))
+        key = (spec.paths, id(base), spec.west, spec.east)
+        if key not in checked:  # every class, as `tbsim run` checks them, before any game plays
+            for side, name in (("west", spec.west), ("east", spec.east)):
+                if name:  # a name given by --west/--east is reported there, not at a robot line
+                    try:
+                        registry.resolve("control", name, None)
+                    except TbsimError as exc:
+                        raise TbsimError(f"--{side} {name}: {exc.message}") from None
+            raise_all(unresolved_classes(scene, registry))
+            checked.add(key)
         timeout = scene.settings.timeout if spec.timeout is None else int(spec.timeout)
         if timeout <= 0:
             raise TbsimError(f"{spec.label}: the scene sets no timeout, so its games would never end; "

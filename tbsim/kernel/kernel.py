@@ -107,10 +107,11 @@ class Kernel:
         self.trials = max(1, n)
         self.options = dict(options or {})
         if self.timestep <= 0:
+            pos = scene.settings_pos("timestep") if hasattr(scene, "settings_pos") else None
             raise TbsimError(
                 f"timestep is {self.timestep} ms: it must be positive "
                 "(TeamBots would loop forever without advancing time)",
-                scene.settings_pos("timestep") if hasattr(scene, "settings_pos") else None,
+                pos, scene.source_line(pos) if pos is not None else None,
             )
         if seed is None:
             self._next_seed = -1

@@ -80,6 +80,20 @@ def positioned(exc: TbsimError, scene: "Scene", options: Mapping[str, str] | Non
     return OptionError(exc.message, exc.key, pos, _source_line(scene, pos))
 
 
+def _input_error(scene: "Scene", e: "RobotEntity", exc: TbsimError,
+                 options: Mapping[str, str] | None) -> TbsimError:
+    """A control system refusing its input (a bad option, a missing weights file) with tbsim's
+    own error: the user's mistake (exit 2), never the control system's crash. A bad option points
+    at its ``--set`` or ``dictionary`` line (:func:`positioned`); anything else without a position
+    of its own is shown at the robot's control class."""
+    exc = positioned(exc, scene, options)
+    if isinstance(exc, ControllerError) or exc.pos is not None:
+        return exc
+    if isinstance(exc, OptionError) and exc.message.startswith("--set "):
+        return exc
+    return TbsimError(exc.message, e.control_pos, _source_line(scene, e.control_pos))
+
+
 def _source_line(scene: "Scene", pos: SourcePos | None) -> str | None:
     """The line ``pos`` points at, from the text the scene was parsed from (no file is read)."""
     return scene.source_line(pos)
@@ -138,7 +152,7 @@ def build_world(
             try:
                 controller.init()
             except TbsimError as exc:
-                raise positioned(exc, scene, options) from None
+                raise _input_error(scene, e, exc, options) from None
             except (Exception, SystemExit) as exc:
                 raise controller_error(e, ident, exc, "init") from exc
             world.objects.append(robot)
@@ -182,7 +196,7 @@ def build_world(
         try:
             controller.configure()
         except TbsimError as exc:
-            raise positioned(exc, scene, options) from None
+            raise _input_error(scene, e, exc, options) from None
         except (Exception, SystemExit) as exc:
             raise controller_error(e, controller.robot.id, exc, "configure") from exc
     return world, next_seed

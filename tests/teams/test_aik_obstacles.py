@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import math
-
 from tbsim.controllers.soccer.aik_obstacles import (
     CLEARANCE,
     NEAR,
@@ -41,26 +39,26 @@ def test_compare_and_merge():
     assert (a.left, a.right) == (0.5, 0.0)
     left_one = Obstacle(1.5, 1.2)
     right_one = Obstacle(-1.0, -1.3)
-    assert compare(left_one, right_one) in (1, -1)
-    assert compare(left_one, right_one) == -compare(right_one, left_one)
+    # Java (AIKHomoG.Obstacle.compare, run on TeamBots 2.0e): -1 one way, 1 the other
+    assert compare(left_one, right_one) == -1
+    assert compare(right_one, left_one) == 1
 
 
 def test_list_insertion_duplicates_elements_as_the_original():
+    """Java's ObstacleList.add on these three (TeamBots 2.0e AIKHomoG, run through a probe that
+    prints the list by identity after each add): {second first}, then {second third first first}:
+    the shifting insertElementAt duplicates ``first`` and nothing removes the copy."""
     first = Obstacle(-1.0, -1.3)
-    obstacles = [first]
     second = Obstacle(1.5, 1.2)
-    c = compare(second, first)
-    list_add(obstacles, second)
-    if c < 0:
-        # insertion of `first` after itself, then slot 0 overwritten by the new one
-        assert obstacles == [second, first]
-    else:
-        assert obstacles == [first, second]
     third = Obstacle(0.2, 0.1)
-    before = len(obstacles)
+    obstacles = [first]
+    assert compare(second, first) == -1
+    list_add(obstacles, second)
+    # insertion of `first` after itself, then slot 0 overwritten by the new one
+    assert [id(o) for o in obstacles] == [id(second), id(first)]
+    assert (compare(third, second), compare(third, first)) == (1, -1)
     list_add(obstacles, third)
-    assert len(obstacles) >= before + 1
-    assert all(isinstance(o, Obstacle) for o in obstacles)
+    assert [id(o) for o in obstacles] == [id(second), id(third), id(first), id(first)]
 
 
 def test_list_merge_removes_by_identity():
@@ -79,11 +77,16 @@ def test_near_player_makes_a_wide_obstacle_and_free_direction_takes_an_edge():
     goal = Vec2(1.0, 0.0)
     player = Vec2(0.1, 0.0)  # centre 10 cm ahead, inside the clearance
     o = new_obstacle(goal, player)
-    # cross(goal, player) = 0 ≥ 0: edges at p.t ± WIDE, left from the + side
-    assert math.isclose(o.left, WIDE) and math.isclose(o.right, -WIDE)
+    # cross(goal, player) = 0 ≥ 0: edges at p.t ± WIDE, left from the + side. The literals are
+    # Java's (AIKHomoG.Obstacle(goal, p, 0.06, 0.06) on TeamBots 2.0e, OpenJDK 17 with fdlibm
+    # everywhere), bit for bit
+    assert (o.left, o.right) == (WIDE, -WIDE) == (1.7278759594743864, -1.7278759594743864)
     heading, obstacles = free_direction(goal, 0.3, [player], [])
-    assert len(obstacles) == 1
-    assert heading in (obstacles[0].left, obstacles[0].right)
+    # the opponent's surface vector becomes its centre (r + 0.06 = 0.16, outside the clearance):
+    # Java's obstacle for that centre, and getFreeDirection's choice, its left edge (angle 0.0
+    # from the goal direction against 0.7188299996216243 to the right edge)
+    assert [(ob.left, ob.right) for ob in obstacles] == [(8.572527594031464e-16, -0.7188299996216244)]
+    assert heading == 8.572527594031464e-16
 
 
 def test_far_player_behind_me_is_ignored():
