@@ -24,6 +24,9 @@ from tbsim import jmath
 #: the mode of a fresh process, before any kernel ran
 PRISTINE_MATH_MODE = jmath.mode()
 REQUIRE_ALL = os.environ.get("TBSIM_REQUIRE_ALL", "") not in ("", "0")
+#: ``.ci/run`` sets this only when the read-only shared material is not beside the clone (it
+#: cannot be installed): then skips for it alone stay skips, and the run says so loudly
+ALLOW_MISSING_SHARED = os.environ.get("TBSIM_ALLOW_MISSING_SHARED", "") not in ("", "0")
 OPT_OUT = "opted out:"
 
 
@@ -44,6 +47,8 @@ def _skip_reason(longrepr: object) -> str:
 def _fail_the_skip(report: pytest.TestReport | pytest.CollectReport) -> None:
     reason = _skip_reason(report.longrepr).removeprefix("Skipped: ")
     if reason.startswith(OPT_OUT):
+        return
+    if ALLOW_MISSING_SHARED and ("../shared" in reason or "shared spec folder" in reason):
         return
     report.outcome = "failed"
     report.longrepr = (f"TBSIM_REQUIRE_ALL=1 makes this skip a failure: {reason}\n"
