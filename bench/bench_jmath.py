@@ -5,8 +5,8 @@ the simulator's typical ones (spec §0.5): atan2 of y, x in [-3, 3]; sin/cos of 
 and [-π, π]; tan in [0, π] (segment objects take tan(atan(m) + π/2)) and [-π, π]; atan in [-3, 3];
 acos in [-1, 1]; log of nextGaussian's s in (0, 1). Prints nanoseconds per call, loop included (the
 cost of calling a trivial Python function is printed for scale), for the pure-Python port
-(:mod:`tbsim.jmath.fdlibm_py`), the compiled accelerator when it builds here (see
-:mod:`tbsim.jmath._cbuild`; ``nan`` otherwise) and :mod:`math`; then JavaRandom, which uses whichever
+(:mod:`tbsim.jmath.fdlibm_py`), the compiled extension when the install has it (see
+:mod:`tbsim.jmath._selftest`; ``nan`` otherwise) and :mod:`math`; then JavaRandom, which uses whichever
 fdlibm :mod:`tbsim.jmath.fdlibm` exports. Every case is timed once per round for R rounds and its
 best round counts (robust against other processes).
 """
@@ -25,7 +25,7 @@ from typing import Callable
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from tbsim import jmath  # noqa: E402
-from tbsim.jmath import _cbuild, fdlibm_py  # noqa: E402
+from tbsim.jmath import _selftest, fdlibm_py  # noqa: E402
 from tbsim.jrandom import JavaRandom  # noqa: E402
 
 
@@ -73,7 +73,7 @@ def main() -> None:
     ys = [rng.uniform(-3.0, 3.0) for _ in range(n)]
     xs = [rng.uniform(-3.0, 3.0) for _ in range(n)]
 
-    compiled = _cbuild.load_compiled()
+    compiled = _selftest.load_compiled()
     impls = {"python": fdlibm_py, "math": math}
     if compiled is not None:
         impls["compiled"] = compiled
@@ -107,7 +107,7 @@ def main() -> None:
     print(f"Python {sys.version.split()[0]}; {n} calls per timing, best of {args.repeat} rounds; ns per call, "
           f"loop included (a trivial Python function: {ns['call1']:.0f} ns with 1 argument, "
           f"{ns['call2']:.0f} ns with 2)")
-    print(f"compiled fdlibm: {_cbuild.status}")
+    print(f"compiled fdlibm: {_selftest.status}")
     has_c = "compiled" in impls
     print(f"{'function':16s} {'python':>8s} {'compiled':>8s} {'math':>8s} {'py/math':>7s} {'c/math':>6s} {'py/c':>5s}")
     for k in rows:

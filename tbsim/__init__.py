@@ -87,6 +87,36 @@ def _map_checkout_folders(package_dir: str) -> None:
 _map_checkout_folders(__path__[0])
 
 
+# -- which build runs ----------------------------------------------------------------------------
+# ``pip install .`` compiles the per-step path into extension modules (setup.py); each has a
+# pure-Python twin that gives the same bits, used when the extension is absent or when
+# TBSIM_PURE_PYTHON asks for it (set before the process starts: the choice is made at import).
+
+#: Set (to anything but empty or "0") to run every module interpreted, even where it was compiled.
+PURE_PYTHON_ENV = "TBSIM_PURE_PYTHON"
+
+
+def pure_python_requested() -> bool:
+    """True when ``TBSIM_PURE_PYTHON`` asks for the interpreted twins of the compiled modules."""
+    return os.environ.get(PURE_PYTHON_ENV, "").strip() not in ("", "0")
+
+
+def build() -> str:
+    """Which build this process runs, for ``tbsim --version`` and run summaries.
+
+    ``"compiled build"`` when the compiled extensions are in use, else ``"pure-Python build: "`` and
+    the reason.
+    """
+    from tbsim.jmath import _selftest, fdlibm
+
+    if fdlibm.IMPLEMENTATION == "compiled":
+        return "compiled build"
+    if pure_python_requested():
+        return f"pure-Python build: {PURE_PYTHON_ENV} is set"
+    reason = _selftest.status.partition(": ")[2] or "no compiled extensions"
+    return f"pure-Python build: {reason}"
+
+
 def __getattr__(name: str) -> Any:
     target = _API.get(name)
     if target is None:

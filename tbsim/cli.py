@@ -15,7 +15,7 @@ import os
 import sys
 from collections.abc import Sequence
 
-from tbsim import ACKNOWLEDGEMENT, __version__
+from tbsim import ACKNOWLEDGEMENT, __version__, build
 from tbsim.errors import TbsimError
 
 #: Sub-command modules under ``tbsim.commands``, in the order ``--help`` lists them.
@@ -41,7 +41,7 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument(
-        "--version", action="version", version=f"tbsim {__version__}\n{ACKNOWLEDGEMENT}"
+        "--version", action="version", version=f"tbsim {__version__} ({build()})\n{ACKNOWLEDGEMENT}"
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMANDS:

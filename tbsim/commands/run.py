@@ -104,8 +104,7 @@ def summary_lines(result: Any, hooks: Any = None) -> list[str]:
 
 
 def _impl(math: str) -> str:
-    if math != "exact":
-        return ""
-    from tbsim import jmath
+    """Which build ran: compiled extensions or the pure-Python twins (same results, other speed)."""
+    from tbsim import build
 
-    return ", compiled fdlibm" if jmath.implementation() == "compiled" else ", pure-Python fdlibm"
+    return f", {build()}"

@@ -50,10 +50,9 @@ def mode() -> str:
 
 
 def implementation() -> str:
-    """Which fdlibm the exact mode runs: ``"compiled"`` (the accelerator built on first use) or ``"python"``.
+    """Which fdlibm the exact mode runs: ``"compiled"`` (the extension built at install) or ``"python"``.
 
-    Importing :mod:`tbsim.jmath.fdlibm` decides it (building the accelerator if needed), so this may
-    take a second the first time on a machine; reports and benchmarks print it.
+    Importing :mod:`tbsim.jmath.fdlibm` decides it; reports and benchmarks print it.
     """
     from tbsim.jmath import fdlibm
 

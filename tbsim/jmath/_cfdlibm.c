@@ -2,8 +2,8 @@
  * tbsim.jmath._cfdlibm: Java StrictMath's sin, cos, tan, atan, atan2, acos and log in C.
  *
  * The same algorithms as the pure-Python port beside this file (tbsim/jmath/_trig.py, _inverse.py,
- * _log.py, _rem_pio2_large.py), compiled at run time by tbsim/jmath/_cbuild.py to make the exact
- * math mode cheap. Bit-exactness needs IEEE binary64 arithmetic with every operation rounded on its
+ * _log.py, _rem_pio2_large.py), compiled by `pip install` (setup.py) to make the exact math mode
+ * cheap. Bit-exactness needs IEEE binary64 arithmetic with every operation rounded on its
  * own: no fused multiply-add contraction, no extended-precision intermediates, no fast-math
  * reassociation. The build passes -ffp-contract=off -fno-fast-math; the checks below refuse to
  * compile where those guarantees are missing, and the loader self-tests the result before use.
@@ -109,7 +109,7 @@ static PyMethodDef methods[] = {
 
 static struct PyModuleDef module_def = {
     PyModuleDef_HEAD_INIT, "_cfdlibm",
-    "Java StrictMath (fdlibm 5.3) sin, cos, tan, atan, atan2, acos, log, compiled at run time.",
+    "Java StrictMath (fdlibm 5.3) sin, cos, tan, atan, atan2, acos, log, compiled at install time.",
     -1, methods, NULL, NULL, NULL, NULL,
 };
 

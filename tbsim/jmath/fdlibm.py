@@ -7,11 +7,12 @@ games; these functions do not (they match all of ``spec/fdlibm-vectors.txt``, an
 ``tests/jmath/data/tan-atan-vectors.txt``).
 
 Exported: :func:`sin`, :func:`cos`, :func:`tan`, :func:`atan`, :func:`atan2` (y, x), :func:`acos`,
-:func:`log`, each float -> float. They are the compiled accelerator (``_cfdlibm.c``, built on first
-use by :mod:`tbsim.jmath._cbuild` and used only after it reproduces known Java results bit for bit)
-when it is available, else the pure-Python port (:mod:`tbsim.jmath.fdlibm_py`); the two give the
-same bits, the compiled one about ten times faster. :data:`IMPLEMENTATION` says which is in use
-(``"compiled"`` or ``"python"``); ``TBSIM_NO_COMPILED_MATH=1`` forces Python. NaN results carry the
+:func:`log`, each float -> float. They are the compiled extension (``_cfdlibm.c``, built by
+``pip install``, loaded by :mod:`tbsim.jmath._selftest` only after it reproduces known Java results
+bit for bit) when it is installed, else the pure-Python port (:mod:`tbsim.jmath.fdlibm_py`); the
+two give the same bits, the compiled one about ten times faster. :data:`IMPLEMENTATION` says which
+is in use (``"compiled"`` or ``"python"``); ``TBSIM_PURE_PYTHON=1`` (or ``TBSIM_NO_COMPILED_MATH=1``,
+for fdlibm alone) forces Python. NaN results carry the
 bits the same operations give in C on this machine (on x86-64 the default NaN has its sign bit set,
 as in the Java reference vectors).
 
@@ -24,7 +25,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from tbsim.jmath import _cbuild
+from tbsim.jmath import _selftest
 
 sin: Callable[[float], float]
 cos: Callable[[float], float]
@@ -34,7 +35,7 @@ atan2: Callable[[float, float], float]
 acos: Callable[[float], float]
 log: Callable[[float], float]
 
-_compiled = _cbuild.load_compiled()
+_compiled = _selftest.load_compiled()
 if _compiled is not None:
     sin, cos, tan, atan = _compiled.sin, _compiled.cos, _compiled.tan, _compiled.atan
     atan2, acos, log = _compiled.atan2, _compiled.acos, _compiled.log

@@ -3,16 +3,16 @@ accelerator never changes a result: every row of spec/fdlibm-vectors.txt and of
 data/tan-atan-vectors.txt for both implementations, special values (±0, NaN payloads, ±∞,
 subnormals, huge arguments) and random bit patterns equal between them.
 
-The compiled half skips when no accelerator can be built here (no compiler, or
-``TBSIM_NO_COMPILED_MATH`` set). The build machinery is tested too: the private cache, the self-test
-that rejects a wrong module, the refusal of a fast-math build, and the silent fallback.
+The compiled half skips when the install has no compiled fdlibm (a pure-Python install, or
+``TBSIM_PURE_PYTHON`` / ``TBSIM_NO_COMPILED_MATH`` set). The loader is tested too: the self-test
+that rejects a wrong module, the environment switches, and the silent fallback when the extension
+is missing.
 """
 
 from __future__ import annotations
 
 import math
 import os
-import stat
 import struct
 import subprocess
 import sys
@@ -25,7 +25,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tbsim import jmath
-from tbsim.jmath import _cbuild, fdlibm, fdlibm_py
+from tbsim.jmath import _selftest, fdlibm, fdlibm_py
 
 CHECKOUT = Path(__file__).resolve().parents[2]
 SPEC_VECTORS = CHECKOUT.parent / "shared" / "spec" / "fdlibm-vectors.txt"
@@ -37,11 +37,11 @@ _F64 = struct.Struct(">d")
 _DEFAULT_NAN_BITS = _U64.unpack(_F64.pack(math.inf - math.inf))[0]
 _NAN_BITS_COMPARABLE = _DEFAULT_NAN_BITS == 0xFFF8000000000000  # the Java vectors' x86-64 NaN
 
-COMPILED = _cbuild.load_compiled()
+COMPILED = _selftest.load_compiled()
 IMPLEMENTATIONS = {
     "python": fdlibm_py,
     "compiled": pytest.param(
-        COMPILED, marks=pytest.mark.skipif(COMPILED is None, reason=f"no compiled fdlibm: {_cbuild.status}")
+        COMPILED, marks=pytest.mark.skipif(COMPILED is None, reason=f"no compiled fdlibm: {_selftest.status}")
     ),
 }
 
@@ -178,23 +178,23 @@ def test_compiled_equals_python_next_to_multiples_of_half_pi() -> None:
 
 
 def test_self_test_vectors_are_the_python_ports_results() -> None:
-    assert len(_cbuild.SELF_TEST_VECTORS) >= 40
-    assert {name for name, _, _ in _cbuild.SELF_TEST_VECTORS} == set(FUNCTIONS)
-    assert _cbuild.self_test(fdlibm_py) is None
+    assert len(_selftest.SELF_TEST_VECTORS) >= 40
+    assert {name for name, _, _ in _selftest.SELF_TEST_VECTORS} == set(FUNCTIONS)
+    assert _selftest.self_test(fdlibm_py) is None
 
 
 def test_self_test_rejects_a_module_one_ulp_off() -> None:
     wrong = SimpleNamespace(**{n: getattr(fdlibm_py, n) for n in FUNCTIONS})
     wrong.sin = lambda x: math.nextafter(fdlibm_py.sin(x), math.inf) if x != 0.0 else x
-    problem = _cbuild.self_test(wrong)  # type: ignore[arg-type]
+    problem = _selftest.self_test(wrong)  # type: ignore[arg-type]
     assert problem is not None and problem.startswith("sin(")
     wrong.sin, wrong.atan2 = fdlibm_py.sin, math.atan2
-    assert _cbuild.self_test(wrong) is not None  # type: ignore[arg-type]
+    assert _selftest.self_test(wrong) is not None  # type: ignore[arg-type]
 
 
 def test_implementation_reports_what_fdlibm_exports() -> None:
     assert jmath.implementation() == fdlibm.IMPLEMENTATION
-    if COMPILED is not None and not _cbuild.disabled_by_environment():
+    if COMPILED is not None and not _selftest.disabled_by_environment():
         assert jmath.implementation() == "compiled"
         assert type(fdlibm.sin).__name__ == "builtin_function_or_method"
     elif fdlibm.IMPLEMENTATION == "python":
@@ -207,68 +207,39 @@ def _run(code: str, **env: str) -> subprocess.CompletedProcess[str]:
                           text=True, timeout=120, check=False)
 
 
-def test_environment_variable_forces_python_in_a_fresh_process() -> None:
-    out = _run("from tbsim import jmath; from tbsim.jmath import _cbuild; print(jmath.implementation()); "
-               "print(_cbuild.status)", TBSIM_NO_COMPILED_MATH="1")
+@pytest.mark.parametrize("variable", ["TBSIM_PURE_PYTHON", "TBSIM_NO_COMPILED_MATH"])
+def test_environment_variable_forces_python_in_a_fresh_process(variable: str) -> None:
+    out = _run("from tbsim import jmath; from tbsim.jmath import _selftest; print(jmath.implementation()); "
+               "print(_selftest.status)", **{variable: "1"})
     assert out.returncode == 0, out.stderr
-    assert out.stdout.splitlines() == ["python", "python: TBSIM_NO_COMPILED_MATH is set"]
+    assert out.stdout.splitlines() == ["python", f"python: {variable} is set"]
 
 
-def test_unusable_cache_directory_falls_back_silently(tmp_path: Path) -> None:
-    blocker = tmp_path / "a-file"
-    blocker.write_text("not a directory")
-    out = _run("from tbsim import jmath; jmath.use('exact'); print(jmath.implementation(), jmath.sin(1.0))",
-               XDG_CACHE_HOME=str(blocker / "cache"), TBSIM_NO_COMPILED_MATH="")
+def test_missing_extension_falls_back_silently() -> None:
+    blocker = ("import sys\n"
+               "class Block:\n"
+               "    def find_spec(self, name, path=None, target=None):\n"
+               "        if name == 'tbsim.jmath._cfdlibm': raise ImportError(name)\n"
+               "sys.meta_path.insert(0, Block())\n"
+               "import tbsim; from tbsim import jmath; jmath.use('exact')\n"
+               "print(jmath.implementation(), repr(jmath.sin(1.0))); print(tbsim.build())\n")
+    out = _run(blocker, TBSIM_PURE_PYTHON="", TBSIM_NO_COMPILED_MATH="")
     assert out.returncode == 0 and out.stderr == "", out.stderr
-    assert out.stdout.split() == ["python", repr(fdlibm_py.sin(1.0))]
+    first, second = out.stdout.splitlines()
+    assert first.split() == ["python", repr(fdlibm_py.sin(1.0))]
+    assert second == "pure-Python build: no compiled fdlibm in this install"
 
 
-@pytest.mark.skipif(COMPILED is None, reason="no C compiler for a fresh build")
-def test_fresh_build_goes_to_a_private_keyed_cache_then_loads_from_it(tmp_path: Path,
-                                                                      monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    module = _cbuild.load_compiled()
-    assert module is not None and _cbuild.status.startswith("compiled: built ")
-    directory = tmp_path / "tbsim"
-    assert stat.S_IMODE(directory.stat().st_mode) == 0o700
-    built = sorted(p.name for p in directory.iterdir())
-    assert len(built) == 1 and built[0].startswith("_cfdlibm-"), built  # no temporary file left behind
-    assert _cbuild.self_test(module) is None
-    assert _cbuild.load_compiled() is not None and _cbuild.status.startswith("compiled: cached ")
-
-
-@pytest.mark.skipif(COMPILED is None, reason="no C compiler for a fresh build")
-def test_fast_math_build_is_refused_and_falls_back(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    monkeypatch.setattr(_cbuild, "CFLAGS", ("-O2", "-ffast-math"))
-    assert _cbuild.load_compiled() is None
-    assert _cbuild.status.startswith("python: OSError: compiler exit")
-    assert list((tmp_path / "tbsim").iterdir()) == []  # the temporary output is removed
-
-
-@pytest.mark.skipif(COMPILED is None, reason="no C compiler for a fresh build")
-def test_a_module_failing_its_self_test_is_discarded_and_not_rebuilt(tmp_path: Path,
-                                                                    monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    broken = list(_cbuild.SELF_TEST_VECTORS)
+@pytest.mark.skipif(COMPILED is None, reason=f"no compiled fdlibm: {_selftest.status}")
+def test_a_module_failing_its_self_test_is_not_used(monkeypatch: pytest.MonkeyPatch) -> None:
+    broken = list(_selftest.SELF_TEST_VECTORS)
     name, args, want = broken[5]
     broken[5] = (name, args, (want or 0) ^ 1)  # a wrong expectation stands for a miscompiled module
-    monkeypatch.setattr(_cbuild, "SELF_TEST_VECTORS", tuple(broken))
-    assert _cbuild.load_compiled() is None and "self-test" in _cbuild.status
-    assert _cbuild.load_compiled() is None and "failed its self-test earlier" in _cbuild.status
+    monkeypatch.setattr(_selftest, "SELF_TEST_VECTORS", tuple(broken))
+    assert _selftest.load_compiled() is None and "self-test" in _selftest.status
 
 
-
-@pytest.mark.skipif(COMPILED is None, reason="no C compiler for a fresh build")
-def test_a_damaged_cached_module_is_rebuilt(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    assert _cbuild.load_compiled() is not None
-    (cached,) = (tmp_path / "tbsim").iterdir()
-    damaged = tmp_path / "damaged"
-    damaged.write_bytes(b"not a shared object")
-    damaged.chmod(0o700)
-    os.replace(damaged, cached)  # a new file: never rewrite one a process may have mapped
-    out = _run("from tbsim import jmath; from tbsim.jmath import _cbuild; print(jmath.implementation()); "
-               "print(_cbuild.status)", XDG_CACHE_HOME=str(tmp_path), TBSIM_NO_COMPILED_MATH="")
-    assert out.returncode == 0, out.stderr
-    assert out.stdout.splitlines()[0] == "compiled" and out.stdout.splitlines()[1].startswith("compiled: built ")
+def test_nothing_is_compiled_at_run_time() -> None:
+    """The extension comes from the install (setup.py); the loader only imports it."""
+    source = Path(_selftest.__file__).read_text(encoding="utf-8")
+    assert "subprocess" not in source and "sysconfig" not in source
