@@ -1,8 +1,10 @@
 """tbsim's compiled extensions, built by ``pip install .``; every other packaging fact is in setup.cfg.
 
-The extensions only speed tbsim up: each has a pure-Python twin that gives the same bits. So a
-failed extension build (no C compiler, no Python headers) is a warning, and the package installs
-pure Python. The C flags keep IEEE double arithmetic exact (no FMA contraction, no excess precision,
+Two kinds: the C fdlibm (``tbsim/jmath/_cfdlibm.c``) and the per-step path, compiled by Cython from
+the very ``.py`` files that run interpreted, with the static types in the ``.pxd`` files beside
+them (Cython's augmenting declarations). The extensions only speed tbsim up: each has a pure-Python
+twin that gives the same bits. So a failed extension build (no C compiler, no Python headers, no
+Cython) is a warning, and the package installs pure Python for it. The C flags keep IEEE double arithmetic exact (no FMA contraction, no excess precision,
 no fast-math), which the Java-exact games depend on; the C source refuses to compile without them.
 """
 
@@ -31,6 +33,16 @@ class IeeeBuildExt(build_ext):
             self.warn(f"tbsim: building {ext.name} failed ({exc}); installing pure Python for it")
 
 
+#: The modules Cython compiles (tbsim.COMPILED_MODULES lists the same; a test compares the two).
+#: Compiled together because they build each other's objects (typed classes are closed types).
+CYTHON_MODULES = [
+    "tbsim.geometry.vec2",
+    "tbsim.objects.base",
+    "tbsim.soccer.sensors",
+    "tbsim.soccer.robot",
+    "tbsim.soccer.ball",
+]
+
 EXTENSIONS = [
     Extension(
         "tbsim.jmath._cfdlibm",
@@ -41,4 +53,30 @@ EXTENSIONS = [
     ),
 ]
 
-setup(ext_modules=EXTENSIONS, cmdclass={"build_ext": IeeeBuildExt})
+
+
+def cython_extensions() -> list[Extension]:
+    """The Cython modules as C extensions, or none (with a warning) when Cython is missing."""
+    try:
+        from Cython.Build import cythonize
+    except ImportError:
+        print("tbsim: Cython is not installed; the per-step path installs as pure Python", file=sys.stderr)
+        return []
+    modules = [Extension(name, [name.replace(".", "/") + ".py"], optional=True) for name in CYTHON_MODULES]
+    try:
+        return cythonize(
+            modules,
+            build_dir="build/cython",
+            language_level=3,
+            # Python semantics where they differ from C's (division by zero raises, negative
+            # indices wrap, None where a typed object is expected raises); types come from the
+            # .pxd files only, never from the annotations.
+            compiler_directives={"annotation_typing": False, "binding": True, "nonecheck": True},
+            quiet=True,
+        )
+    except Exception as exc:  # noqa: BLE001 - a Cython error: install those modules pure
+        print(f"tbsim: Cython failed ({exc}); the per-step path installs as pure Python", file=sys.stderr)
+        return []
+
+
+setup(ext_modules=[*EXTENSIONS, *cython_extensions()], cmdclass={"build_ext": IeeeBuildExt})

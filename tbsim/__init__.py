@@ -88,12 +88,23 @@ _map_checkout_folders(__path__[0])
 
 
 # -- which build runs ----------------------------------------------------------------------------
-# ``pip install .`` compiles the per-step path into extension modules (setup.py); each has a
-# pure-Python twin that gives the same bits, used when the extension is absent or when
-# TBSIM_PURE_PYTHON asks for it (set before the process starts: the choice is made at import).
+# ``pip install .`` compiles the per-step path into extension modules (setup.py): the C fdlibm, and
+# the modules below, compiled by Cython from these same .py files with the types of the .pxd files
+# beside them. Each extension has a pure-Python twin that gives the same bits, used when the
+# extension is absent or when TBSIM_PURE_PYTHON asks for it (read once, when tbsim is imported:
+# a finder then loads the .py source of each compiled module instead of its extension).
 
 #: Set (to anything but empty or "0") to run every module interpreted, even where it was compiled.
 PURE_PYTHON_ENV = "TBSIM_PURE_PYTHON"
+
+#: The modules Cython compiles (setup.py's CYTHON_MODULES; a test compares the two lists).
+COMPILED_MODULES = (
+    "tbsim.geometry.vec2",
+    "tbsim.objects.base",
+    "tbsim.soccer.sensors",
+    "tbsim.soccer.robot",
+    "tbsim.soccer.ball",
+)
 
 
 def pure_python_requested() -> bool:
@@ -101,20 +112,56 @@ def pure_python_requested() -> bool:
     return os.environ.get(PURE_PYTHON_ENV, "").strip() not in ("", "0")
 
 
+class _PureSourceFinder:
+    """Loads a compiled module's ``.py`` source instead of its extension (``TBSIM_PURE_PYTHON``)."""
+
+    def find_spec(self, fullname: str, path: Any = None, target: Any = None) -> Any:
+        if fullname not in COMPILED_MODULES or not path:
+            return None
+        import importlib.util
+
+        leaf = fullname.rpartition(".")[2] + ".py"
+        for entry in path:
+            source = os.path.join(entry, leaf)
+            if os.path.isfile(source):
+                return importlib.util.spec_from_file_location(fullname, source)
+        return None
+
+
+if pure_python_requested() and not any(isinstance(f, _PureSourceFinder) for f in sys.meta_path):
+    sys.meta_path.insert(0, _PureSourceFinder())
+
+
+def compiled_modules() -> list[str]:
+    """The modules of :data:`COMPILED_MODULES` that run compiled in this process (imports them)."""
+    import importlib
+    import importlib.machinery
+
+    suffixes = tuple(importlib.machinery.EXTENSION_SUFFIXES)
+    return [name for name in COMPILED_MODULES
+            if (getattr(importlib.import_module(name), "__file__", None) or "").endswith(suffixes)]
+
+
 def build() -> str:
     """Which build this process runs, for ``tbsim --version`` and run summaries.
 
-    ``"compiled build"`` when the compiled extensions are in use, else ``"pure-Python build: "`` and
-    the reason.
+    ``"compiled build"`` when every compiled extension is in use, else ``"pure-Python build: "``
+    (or ``"partly compiled build: "``) and the reason.
     """
     from tbsim.jmath import _selftest, fdlibm
 
-    if fdlibm.IMPLEMENTATION == "compiled":
-        return "compiled build"
     if pure_python_requested():
         return f"pure-Python build: {PURE_PYTHON_ENV} is set"
-    reason = _selftest.status.partition(": ")[2] or "no compiled extensions"
-    return f"pure-Python build: {reason}"
+    compiled = compiled_modules()
+    math_ok = fdlibm.IMPLEMENTATION == "compiled"
+    if math_ok and len(compiled) == len(COMPILED_MODULES):
+        return "compiled build"
+    missing = [name for name in COMPILED_MODULES if name not in compiled]
+    reasons = ([] if math_ok else [_selftest.status.partition(": ")[2] or "no compiled fdlibm"]) + (
+        [f"{len(missing)} of {len(COMPILED_MODULES)} modules interpreted ({', '.join(missing)})"]
+        if missing else [])
+    kind = "partly compiled" if math_ok or compiled else "pure-Python"
+    return f"{kind} build: {'; '.join(reasons)}"
 
 
 def __getattr__(name: str) -> Any:

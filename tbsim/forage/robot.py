@@ -72,15 +72,14 @@ class SimpleN150Sim(N150Sensors, RobotCommon, CircularBody, SimulatedObject):
     VISION_FOV_DEG = VISION_FOV_DEG
     GRIPPER_CAPTURE_RADIUS = GRIPPER_CAPTURE_RADIUS
 
-    radius = RADIUS
     #: whether draw() shows the vision arc (CaptureSim's is commented out in TeamBots)
     draws_vision_arc = True
     #: whether terrain under the robot scales its speed (CaptureSim ignores terrain)
     feels_terrain = True
 
     def __init__(self) -> None:
-        self.x = 0.0
-        self.y = 0.0
+        super().__init__()
+        self.radius = RADIUS  # an instance field: a class attribute would hide the typed one
         self.sx, self.sy, self.st, self.sr = 1.0, 0.0, 0.0, 1.0
         self.turret = 0.0
         self.left, self.right, self.bottom, self.top = HEADLESS_BOUNDS

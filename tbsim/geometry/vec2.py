@@ -28,8 +28,8 @@ class Vec2:
 
     __slots__ = ("x", "y", "t", "r")
 
-    PI = PI
-    PI2 = PI2
+    PI = 3.141592653589793  # the module's PI and PI2, written out (a compiled class body
+    PI2 = 2.0 * 3.141592653589793  # cannot read the module's typed constants)
 
     def __init__(self, x: float = 1.0, y: float = 0.0) -> None:
         self.x = x

@@ -38,9 +38,10 @@ class NetNodeSim(RobotCommon, CircularBody, SimulatedObject):
 
     RADIUS = RADIUS
     MAX_TRANSLATION = 0.0
-    radius = RADIUS
 
     def __init__(self) -> None:
+        super().__init__()
+        self.radius = RADIUS  # an instance field: a class attribute would hide the typed one
         self.time = 0
         self.timed = 0.0
         self.transceiver = Transceiver(self)

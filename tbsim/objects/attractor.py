@@ -43,11 +43,6 @@ class AttractorSim(SimulatedObject):
     closest_is_center = True
     center_rule = True
 
-    radius = 0.1
-    fg = RED
-    bg = RED
-    vision_class = 0
-    id = 0
     picked_up = False
     deposited = False
     #: drawing bounds; TeamBots' GUI overwrote them on every draw, tbsim never does (so the
@@ -59,6 +54,14 @@ class AttractorSim(SimulatedObject):
     holder: Any = None
     ledger: ForageLedger | None = None
     _reports = False
+
+    def __init__(self) -> None:
+        """TeamBots' defaults before ``init`` (instance fields, which the compiled base types)."""
+        super().__init__()
+        self.radius = 0.1
+        self.fg = RED
+        self.bg = RED
+        self.id = 0
 
     def init(self, x, y, theta, radius, fg, bg, vision_class, id, seed):  # type: ignore[no-untyped-def]
         super().init(x, y, theta, radius, fg, bg, vision_class, id, seed)

@@ -5,14 +5,15 @@ loader with its .dsc numbers, a unique ``id`` (its index in the world, file orde
 Each step the kernel calls ``step(dt_ms, world)`` on every object in file order; objects resolve
 their own collisions against the others' current state (there is no global solver).
 
-Positions are kept as plain floats ``x, y`` for speed; :meth:`closest_point` and
+Positions are kept as plain floats ``x, y`` for speed (typed fields of an extension type in the
+compiled build: base.pxd; subclasses must not shadow them with class attributes); :meth:`closest_point` and
 :meth:`get_center` build TeamBots ``Vec2`` results on demand. ``closest_dist`` is the length
 of the closest-point vector without building it (the hot physics loops use it).
 """
 
 from __future__ import annotations
 
-from math import sqrt
+import math
 from typing import TYPE_CHECKING
 
 from tbsim.geometry.vec2 import Vec2
@@ -45,15 +46,18 @@ class SimulatedObject:
     #: Java class name, for messages.
     java_name = "SimulatedObject"
 
-    x = 0.0
-    y = 0.0
-    theta = 0.0
-    radius = 0.0
-    fg = 0x000000
-    bg = 0x000000
-    vision_class = 0
-    id = -1
-    seed = 0
+    def __init__(self) -> None:
+        """The defaults before ``init``. (Instance fields, not class attributes: in the compiled
+        build they are typed fields, which a class attribute of the same name would hide.)"""
+        self.x = 0.0
+        self.y = 0.0
+        self.theta = 0.0
+        self.radius = 0.0
+        self.fg = 0x000000
+        self.bg = 0x000000
+        self.vision_class = 0
+        self.id = -1
+        self.seed = 0
 
     def init(self, x: float, y: float, theta: float, radius: float, fg: int, bg: int,
              vision_class: int, id: int, seed: int) -> None:
@@ -137,7 +141,7 @@ class CircularBody:
     def closest_dist(self, fx: float, fy: float) -> float:
         dx = self.x - fx  # type: ignore[attr-defined]
         dy = self.y - fy  # type: ignore[attr-defined]
-        d = sqrt(dx * dx + dy * dy)
+        d = math.sqrt(dx * dx + dy * dy)
         r = self.radius  # type: ignore[attr-defined]
         return 0.0 if d < r else d - r
 
@@ -156,7 +160,7 @@ class CentreBody:
     def closest_dist(self, fx: float, fy: float) -> float:
         dx = self.x - fx  # type: ignore[attr-defined]
         dy = self.y - fy  # type: ignore[attr-defined]
-        return sqrt(dx * dx + dy * dy)
+        return math.sqrt(dx * dx + dy * dy)
 
     get_center = closest_point
     center_dist = closest_dist

@@ -63,7 +63,6 @@ class LineGeometry:
 
     sx = sy = ex = ey = 0.0
     m = b = mrot = 0.0
-    radius = 0.0
 
     def _set_line(self, x1: float, y1: float, x2: float, y2: float) -> None:
         self.sx, self.sy, self.ex, self.ey = x1, y1, x2, y2

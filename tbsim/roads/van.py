@@ -72,12 +72,11 @@ class RescueVanSim(N150Sensors, RobotCommon, CircularBody, SimulatedObject):
     PICKUP_CAPTURE_RADIUS = PICKUP_CAPTURE_RADIUS
     MAX_CAPACITY = MAX_CAPACITY
 
-    radius = RADIUS
     turret = 0.0  # N150Sensors' field; a van has no turret
 
     def __init__(self) -> None:
-        self.x = 0.0
-        self.y = 0.0
+        super().__init__()
+        self.radius = RADIUS  # an instance field: a class attribute would hide the typed one
         self.sx, self.sy, self.st, self.sr = 1.0, 0.0, 0.0, 1.0
         self.left, self.right, self.bottom, self.top = HEADLESS_BOUNDS
         self._init_state()

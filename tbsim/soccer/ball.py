@@ -14,7 +14,7 @@ for bit (a ball at rest) is skipped.
 
 from __future__ import annotations
 
-from math import sqrt
+import math
 from typing import TYPE_CHECKING
 
 from tbsim import jmath as jm
@@ -37,14 +37,9 @@ STUCK_THRESHOLD = 0.01  # m
 MAX_TRANSLATION = 0.50  # declared and unused by the original
 
 
-class GolfBallSim(CentreBody, SimulatedObject):
-    """The plain ball (used by ``commdemo.dsc``); also the referee (``SocRef``)."""
-
-    is_pushable = True
-    is_pickupable = True
-    has_dynamics = True
-    java_name = "EDU.gatech.cc.is.simulation.GolfBallSim"
-    noisy = False
+class GolfBallCore(SimulatedObject):
+    """The state, referee and dynamics of :class:`GolfBallSim` (an extension type in the compiled
+    build, ball.pxd, hence apart from the class that adds the CentreBody mixin)."""
 
     def init(self, x, y, theta, radius, fg, bg, vision_class, id, seed):  # type: ignore[no-untyped-def]
         super().init(x, y, theta, radius, fg, bg, vision_class, id, seed)
@@ -94,7 +89,7 @@ class GolfBallSim(CentreBody, SimulatedObject):
         self.vx = vx
         self.vy = vy
         self.vt = jm.atan2(vy, vx)
-        self.vr = sqrt(vx * vx + vy * vy)
+        self.vr = math.sqrt(vx * vx + vy * vy)
         self._v_synced = False
         self.pushes += 1
         if self.noisy:
@@ -104,7 +99,7 @@ class GolfBallSim(CentreBody, SimulatedObject):
         x = self.x = self.x + dx
         y = self.y = self.y + dy
         self._p_reset = False
-        if sqrt(x * x + y * y) > 0.0:
+        if math.sqrt(x * x + y * y) > 0.0:
             self._pt_dirty = True
 
     def _set_velocity_angle(self, t: float) -> None:  # Vec2.sett on the velocity
@@ -147,7 +142,7 @@ class GolfBallSim(CentreBody, SimulatedObject):
             mvy = vy
         else:
             mt = jm.atan2(vy, vx)
-            mr = sqrt(vx * vx + vy * vy) * dt
+            mr = math.sqrt(vx * vx + vy * vy) * dt
             mvy = mr * jm.sin(mt)
             mvx = mr * jm.cos(mt)
         R = self.radius
@@ -176,7 +171,7 @@ class GolfBallSim(CentreBody, SimulatedObject):
             if o.circular:  # inlined closest_dist: max(0, dist - r) <= 0
                 dx = o.x - ppx
                 dy = o.y - ppy
-                if sqrt(dx * dx + dy * dy) > o.radius:
+                if math.sqrt(dx * dx + dy * dy) > o.radius:
                     continue
             elif o.closest_dist(ppx, ppy) > 0.0:
                 continue
@@ -206,7 +201,7 @@ class GolfBallSim(CentreBody, SimulatedObject):
         # Stuck rule (teleports above count as displacement).
         dx = lx - self.x
         dy = ly - self.y
-        self.avg = 0.9 * self.avg + sqrt(dx * dx + dy * dy)
+        self.avg = 0.9 * self.avg + math.sqrt(dx * dx + dy * dy)
         if self.avg < STUCK_THRESHOLD:
             self._reset_to_centre()
 
@@ -223,7 +218,7 @@ class GolfBallSim(CentreBody, SimulatedObject):
         self._v_synced = False
         self.vx = a
         vy = self.vy
-        r = self.vr = sqrt(a * a + vy * vy)
+        r = self.vr = math.sqrt(a * a + vy * vy)
         if r > 0.0:
             self.vt = jm.atan2(vy, a)
 
@@ -231,7 +226,7 @@ class GolfBallSim(CentreBody, SimulatedObject):
         self._v_synced = False
         self.vy = a
         vx = self.vx
-        r = self.vr = sqrt(vx * vx + a * a)
+        r = self.vr = math.sqrt(vx * vx + a * a)
         if r > 0.0:
             self.vt = jm.atan2(a, vx)
 
@@ -254,6 +249,16 @@ class GolfBallSim(CentreBody, SimulatedObject):
             "east": self.east_score,
             "goals": [list(g) for g in self.goals],
         }
+
+
+class GolfBallSim(CentreBody, GolfBallCore):
+    """The plain ball (used by ``commdemo.dsc``); also the referee (``SocRef``)."""
+
+    is_pushable = True
+    is_pickupable = True
+    has_dynamics = True
+    java_name = "EDU.gatech.cc.is.simulation.GolfBallSim"
+    noisy = False
 
 
 class GolfBallNoiseSim(GolfBallSim):

@@ -14,14 +14,14 @@ semantics inlined; results whose bits are already known are not recomputed.
 
 from __future__ import annotations
 
-from math import copysign, sqrt
+import math
 from typing import TYPE_CHECKING
 
 from tbsim import jmath as jm
 from tbsim.communication import Transceiver
 from tbsim.geometry.units import PI, PI2, clip_rad
 from tbsim.geometry.vec2 import Vec2
-from tbsim.objects.base import CircularBody, SimulatedObject
+from tbsim.objects.base import CircularBody
 from tbsim.objects.robot import RobotCommon
 from tbsim.soccer.ball import PLAY
 from tbsim.soccer.field import FIELD_X, FIELD_Y, GOAL_X
@@ -41,25 +41,17 @@ RECEIVE_SPOTS = ((1.2, 0.0), (0.5, 0.25), (0.15, 0.5), (0.50, -0.25), (0.15, -0.
 
 def _zero_move_changes_bits(x: float, mvx: float, y: float, mvy: float) -> bool:
     """True if adding a zero move (signed zeros) would still change the position's bits (-0.0 + 0.0)."""
-    return (x == 0.0 and copysign(1.0, x) != copysign(1.0, x + mvx)) or (
-        y == 0.0 and copysign(1.0, y) != copysign(1.0, y + mvy)
+    return (x == 0.0 and math.copysign(1.0, x) != math.copysign(1.0, x + mvx)) or (
+        y == 0.0 and math.copysign(1.0, y) != math.copysign(1.0, y + mvy)
     )
 
 
-class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
-    """A RoboCup small-size soccer robot (``EDU.gatech.cc.is.abstractrobot.SocSmallSim``)."""
+class SocSmallBody(SocSmallSensors):
+    """The physics and actuators of :class:`SocSmallSim`, on top of its sensors.
 
-    is_obstacle = True
-    is_robot = True
-    has_dynamics = True
-    robot_kind = "SocSmall"
-    java_name = "EDU.gatech.cc.is.abstractrobot.SocSmallSim"
-
-    RADIUS = RADIUS
-    MAX_TRANSLATION = MAX_TRANSLATION
-    MAX_STEER = MAX_STEER
-    KICKER_SPEED = KICKER_SPEED
-    KICKER_SPOT_RADIUS = KICKER_SPOT_RADIUS
+    Separate from the class that adds the mixins because the compiled build makes it an extension
+    type (robot.pxd), and an extension type cannot have Python mixins as bases.
+    """
 
     def init(self, x, y, theta, radius, fg, bg, vision_class, id, seed):  # type: ignore[no-untyped-def]
         super().init(x, y, theta, RADIUS, fg, bg, vision_class, id, seed)
@@ -86,6 +78,7 @@ class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
         self._vkey_version = -1
         self._vkey_speed = 0.0
         self._vkey_dt = -1
+        self._steer_synced = False
 
     def _aim_steer_at_goal(self) -> None:
         """steer = Vec2(goal) − position: x = gx − px, y = 0.0 − py, t = atan2, r = sqrt."""
@@ -93,7 +86,7 @@ class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
         sy = 0.0 - self.y
         self.sx = sx
         self.sy = sy
-        self.sr = sqrt(sx * sx + sy * sy)
+        self.sr = math.sqrt(sx * sx + sy * sy)
         self.st = jm.atan2(sy, sx)
         self._steer_version = getattr(self, "_steer_version", 0) + 1
 
@@ -167,9 +160,14 @@ class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
             self._steer_version == self._vkey_version
             and s == self._vkey_speed
             and dt_ms == self._vkey_dt
-            and (s != 0.0 or copysign(1.0, s) == copysign(1.0, self._vkey_speed))  # -0.0 apart
+            and (s != 0.0 or math.copysign(1.0, s) == math.copysign(1.0, self._vkey_speed))  # -0.0 apart
         ):
-            vx, vy, vt, vr, mvx, mvy = self._vcache
+            vx = self._cvx
+            vy = self._cvy
+            vt = self._cvt
+            vr = self._cvr
+            mvx = self._cmvx
+            mvy = self._cmvy
         else:
             vt = jm.atan2(self.sy, self.sx)
             vr = s
@@ -180,13 +178,18 @@ class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
                 mvy = vy
             else:
                 mt = jm.atan2(vy, vx)
-                mr = sqrt(vx * vx + vy * vy) * dt
+                mr = math.sqrt(vx * vx + vy * vy) * dt
                 mvy = mr * jm.sin(mt)
                 mvx = mr * jm.cos(mt)
             self._vkey_version = self._steer_version
             self._vkey_speed = s
             self._vkey_dt = dt_ms
-            self._vcache = (vx, vy, vt, vr, mvx, mvy)
+            self._cvx = vx
+            self._cvy = vy
+            self._cvt = vt
+            self._cvr = vr
+            self._cmvx = mvx
+            self._cmvy = mvy
         # Walls, per axis: zero that component of both the velocity and the move.
         x = self.x
         y = self.y
@@ -194,14 +197,14 @@ class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
         ppy = y + mvy
         if ppx + RADIUS > FIELD_X or ppx - RADIUS < -FIELD_X:
             vx = 0.0
-            vr = sqrt(vy * vy)
+            vr = math.sqrt(vy * vy)
             if vr > 0.0:
                 vt = jm.atan2(vy, 0.0)
             mvx = 0.0
             ppx = x
         if ppy + RADIUS > FIELD_Y or ppy - RADIUS < -FIELD_Y:
             vy = 0.0
-            vr = sqrt(vx * vx)
+            vr = math.sqrt(vx * vx)
             if vr > 0.0:
                 vt = jm.atan2(0.0, vx)
             mvy = 0.0
@@ -218,7 +221,7 @@ class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
             for o in self._circles:
                 dx = o.x - ppx
                 dy = o.y - ppy
-                d = sqrt(dx * dx + dy * dy)
+                d = math.sqrt(dx * dx + dy * dy)
                 r = o.radius
                 if d < r or d - r < RADIUS:
                     ok = False
@@ -236,7 +239,7 @@ class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
             if o.centre_closest:  # the ball: closest point is its centre (inlined)
                 dx = o.x - ppx
                 dy = o.y - ppy
-                if not sqrt(dx * dx + dy * dy) < RADIUS:
+                if not math.sqrt(dx * dx + dy * dy) < RADIUS:
                     continue
             elif not o.closest_dist(ppx, ppy) < RADIUS:
                 continue
@@ -254,8 +257,6 @@ class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
             self.y = sy
             self._aim_steer_at_goal()
             self._steer_synced = False
-
-    _steer_synced = False
 
     # -- actuators -------------------------------------------------------------------------
     def set_steer_heading(self, t: int, heading: float) -> None:
@@ -294,4 +295,24 @@ class SocSmallSim(SocSmallSensors, RobotCommon, CircularBody, SimulatedObject):
         for k in range(4):
             polygon([centre, *rim[6 * k:6 * k + 7]], fg if k % 2 == 0 else bg, None)
         canvas.line(x, y, x + RADIUS * cos(st), y + RADIUS * sin(st), 0x000000, 1.0)
+
+
+class SocSmallSim(RobotCommon, CircularBody, SocSmallBody):
+    """A RoboCup small-size soccer robot (``EDU.gatech.cc.is.abstractrobot.SocSmallSim``).
+
+    The mixins come first, so that their methods and flags (``circular``, ``closest_point``,
+    ``get_position``, ``state_text``...) win over SimulatedObject's defaults in both builds.
+    """
+
+    is_obstacle = True
+    is_robot = True
+    has_dynamics = True
+    robot_kind = "SocSmall"
+    java_name = "EDU.gatech.cc.is.abstractrobot.SocSmallSim"
+
+    RADIUS = RADIUS
+    MAX_TRANSLATION = MAX_TRANSLATION
+    MAX_STEER = MAX_STEER
+    KICKER_SPEED = KICKER_SPEED
+    KICKER_SPOT_RADIUS = KICKER_SPOT_RADIUS
 

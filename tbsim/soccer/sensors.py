@@ -14,11 +14,12 @@ builds them, because teams see their bits:
 
 from __future__ import annotations
 
-from math import sqrt
+import math
 from typing import TYPE_CHECKING
 
 from tbsim import jmath as jm
 from tbsim.geometry.vec2 import Vec2
+from tbsim.objects.base import SimulatedObject
 
 if TYPE_CHECKING:
     from tbsim.kernel.world import World
@@ -28,8 +29,12 @@ RADIUS = 0.06
 KICKER_SPOT_RADIUS = 0.02
 
 
-class SocSmallSensors:
-    """Mixin for :class:`tbsim.soccer.robot.SocSmallSim`: every sensor a team author calls."""
+class SocSmallSensors(SimulatedObject):
+    """The sensor half of :class:`tbsim.soccer.robot.SocSmallSim`: every sensor a team author calls.
+
+    A base class rather than a mixin, so that the compiled build can make it one extension type
+    with the physics (sensors.pxd): an extension type has a single compiled base.
+    """
 
     def _init_sensors(self) -> None:
         self.kin_range = 4.0
@@ -62,7 +67,7 @@ class SocSmallSensors:
         v = Vec2.__new__(Vec2)
         v.x = x
         v.y = y
-        r = v.r = sqrt(x * x + y * y)
+        r = v.r = math.sqrt(x * x + y * y)
         v.t = jm.atan2(y, x) if r > 0.0 else jm.atan2(ty, tx)
         return v
 
@@ -90,24 +95,23 @@ class SocSmallSensors:
         atan2 = jm.atan2
         sin = jm.sin
         cos = jm.cos
-        new = Vec2.__new__
         for o in robots:
             ox = o.x
             oy = o.y
             dx = ox - px
             dy = oy - py
-            dr = sqrt(dx * dx + dy * dy)
+            dr = math.sqrt(dx * dx + dy * dy)
             t = atan2(dy, dx) if dr > 0.0 else atan2(oy, ox)
             nr = 0.0 if dr < RADIUS else dr - RADIUS
             if nr < rng:
                 # Vec2(nr·cos t, nr·sin t), built inline (this loop is on every team's hot path)
                 cy = nr * sin(t)
                 cx = nr * cos(t)
-                v = new(Vec2)
+                v = Vec2.__new__(Vec2)
                 v.x = cx
                 v.y = cy
                 v.t = atan2(cy, cx)
-                v.r = sqrt(cx * cx + cy * cy)
+                v.r = math.sqrt(cx * cx + cy * cy)
                 out.append(v)
         return out
 
@@ -185,15 +189,14 @@ class SocSmallSensors:
         kx = RADIUS * jm.cos(kt)
         dx = ball.x - (kx + self.x)
         dy = ball.y - (ky + self.y)
-        return sqrt(dx * dx + dy * dy) <= KICKER_SPOT_RADIUS
+        return math.sqrt(dx * dx + dy * dy) <= KICKER_SPOT_RADIUS
 
 
 def _copies(vectors: list[Vec2]) -> list[Vec2]:
     """Verbatim copies (``Vec2.clone``) written inline: these lists are built every step."""
-    new = Vec2.__new__
     out = []
     for c in vectors:
-        v = new(Vec2)
+        v = Vec2.__new__(Vec2)
         v.x = c.x
         v.y = c.y
         v.t = c.t

@@ -53,7 +53,7 @@ def test_a_plugin_adds_its_own_summary_lines_and_the_run_command_prints_them():
     result = tbsim.RunResult("x.dsc", 3, "fast", [tbsim.TrialResult(0, 11, 500, dict(STOCK_REPORT))])
     assert summary_lines(result, pm.hook) == [
         "1 0", "2 0", "West 2 - 0 East", "steps seen by my domain: 2",
-        "trial 1: 11 steps, 500 ms simulated (seed 3, fast math)"]
+        f"trial 1: 11 steps, 500 ms simulated (seed 3, fast math, {tbsim.build()})"]
 
 
 def test_the_soccer_world_check_runs_through_the_hook(tmp_path):

@@ -1,0 +1,14 @@
+# Static types for the compiled build of vec2.py (Cython augmenting declarations): Vec2 becomes an
+# extension type whose four fields are C doubles, readable and writable from Python as before.
+cdef double PI, PI2
+
+cdef class Vec2:
+    cdef public double x, y, t, r
+    cpdef Vec2 clone(self)
+    cpdef setx(self, double x)
+    cpdef sety(self, double y)
+    cpdef add(self, Vec2 other)
+    cpdef sub(self, Vec2 other)
+    cpdef sett(self, double t)
+    cpdef setr(self, double r)
+    cpdef rotate(self, double a)

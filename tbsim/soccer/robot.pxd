@@ -1,0 +1,28 @@
+# Static types for the compiled build of robot.py: SocSmallBody (physics and actuators, on top of
+# the sensors) becomes an extension type; SocSmallSim stays a Python class adding the mixins.
+cimport cython
+cimport libc.math as math
+from tbsim.geometry.vec2 cimport Vec2
+from tbsim.objects.base cimport SimulatedObject
+from tbsim.soccer.sensors cimport SocSmallSensors
+
+cpdef bint _zero_move_changes_bits(double x, double mvx, double y, double mvy)
+
+cdef class SocSmallBody(SocSmallSensors):
+    cdef public object num, time
+    cdef public double desired_heading, desired_speed, base_speed
+    cdef public double vx, vy, vt, vr
+    cdef public long long _steer_version, _vkey_version, _vkey_dt
+    cdef public double _vkey_speed
+    cdef double _cvx, _cvy, _cvt, _cvr, _cmvx, _cmvy
+    cdef public bint _steer_synced
+    cdef public list _circles, _others, _pushables
+
+    @cython.locals(t=double, r=double)
+    cpdef _sett_steer(self, double t)
+    @cython.locals(dt=double, st=double, start=double, finish=double, sturn=double, lim=double,
+                   nt=double, s=double, vx=double, vy=double, vt=double, vr=double, mvx=double,
+                   mvy=double, mt=double, mr=double, x=double, y=double, ppx=double, ppy=double,
+                   ok=bint, o=SimulatedObject, dx=double, dy=double, d=double, r=double,
+                   sx=double, sy=double)
+    cpdef step(self, dt_ms, world)

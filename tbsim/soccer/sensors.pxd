@@ -1,0 +1,30 @@
+# Static types for the compiled build of sensors.py: the sensor state of a SocSmallSim as C fields
+# of an extension type, and the hot sensors as C-callable methods with typed locals.
+cimport cython
+cimport libc.math as math
+from tbsim.geometry.vec2 cimport Vec2
+from tbsim.objects.base cimport SimulatedObject
+
+cdef class SocSmallSensors(SimulatedObject):
+    cdef public object ball
+    cdef public double goal_x, our_goal_x
+    cdef public bint east
+    cdef public double st, sx, sy, sr
+    cdef public double kin_range, obstacle_range
+    cdef public object _mates_last, _opps_last, _obst_last, _scored_last, _scored
+    cdef public list _mates, _opps, _obst, _mate_robots, _opp_robots, _obstacles
+
+    @cython.locals(x=double, y=double, r=double, v=Vec2)
+    cpdef Vec2 _towards(self, double tx, double ty)
+    cpdef get_ball(self, t=*)
+    @cython.locals(px=double, py=double, rng=double, out=list, o=SimulatedObject, ox=double,
+                   oy=double, dx=double, dy=double, dr=double, t=double, nr=double, cx=double,
+                   cy=double, v=Vec2)
+    cpdef list _surface_vectors(self, list robots)
+    cpdef list get_teammates(self, t)
+    cpdef list get_opponents(self, t)
+    @cython.locals(kt=double, kx=double, ky=double, dx=double, dy=double)
+    cpdef bint can_kick(self, t=*)
+
+@cython.locals(out=list, c=Vec2, v=Vec2)
+cpdef list _copies(list vectors)

@@ -1,0 +1,123 @@
+"""The compiled build and its pure-Python twin: one module list, closed types kept sound.
+
+setup.py compiles ``tbsim.COMPILED_MODULES`` with Cython from the ``.py`` files, typed by the
+``.pxd`` files beside them. These tests hold the two lists together, check that the switch
+``TBSIM_PURE_PYTHON`` really loads the sources, and guard the trap of typed fields: a class
+attribute named like a typed field (``radius = 0.1`` in a subclass body) would hide the field from
+Python while compiled code reads the field, so two builds would differ. No class may do that.
+"""
+
+from __future__ import annotations
+
+import ast
+import importlib
+import os
+import pkgutil
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import tbsim
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _cython_modules_in_setup_py() -> list[str]:
+    tree = ast.parse((ROOT / "setup.py").read_text(encoding="utf-8"))
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and any(getattr(t, "id", "") == "CYTHON_MODULES" for t in node.targets):
+            return list(ast.literal_eval(node.value))
+    raise AssertionError("setup.py has no CYTHON_MODULES")
+
+
+@pytest.mark.skipif(not (ROOT / "setup.py").is_file(), reason="needs the checkout's setup.py")
+def test_setup_py_compiles_exactly_the_listed_modules() -> None:
+    assert _cython_modules_in_setup_py() == list(tbsim.COMPILED_MODULES)
+
+
+def test_every_compiled_module_has_its_declarations_beside_it() -> None:
+    for name in tbsim.COMPILED_MODULES:
+        spec = importlib.util.find_spec(name)
+        assert spec is not None and spec.origin is not None, name
+        folder = Path(spec.origin).parent
+        leaf = name.rpartition(".")[2]
+        assert (folder / f"{leaf}.py").is_file(), name  # the single source, readable as Python
+        if (ROOT / "setup.py").is_file():
+            assert (folder / f"{leaf}.pxd").is_file(), name
+
+
+def _typed_fields() -> dict[str, set[str]]:
+    """Class name -> the typed field names its .pxd declares (``cdef public <type> a, b``)."""
+    fields: dict[str, set[str]] = {}
+    for name in tbsim.COMPILED_MODULES:
+        pxd = ROOT / (name.replace(".", "/") + ".pxd")
+        if not pxd.is_file():
+            continue
+        current = None
+        for line in pxd.read_text(encoding="utf-8").splitlines():
+            m = re.match(r"cdef class (\w+)", line)
+            if m:
+                current = m.group(1)
+                fields[current] = set()
+                continue
+            m = re.match(r"\s+cdef (?:public |readonly )?[\w ]+? ((?:\w+, )*\w+)$", line)
+            if current and m and "(" not in line:
+                fields[current] |= {f.strip() for f in m.group(1).split(",") if not f.strip().startswith("__")}
+    return fields
+
+
+def _subclasses(cls: type) -> list[type]:
+    out = []
+    for sub in cls.__subclasses__():
+        out += [sub, *_subclasses(sub)]
+    return out
+
+
+def test_no_class_hides_a_typed_field_behind_a_class_attribute() -> None:
+    from tbsim.objects.base import SimulatedObject
+
+    world = ["tbsim.objects", "tbsim.soccer", "tbsim.forage", "tbsim.roads", "tbsim.network",
+             "tbsim.ctf", "tbsim.scenarios"]
+    for package in world:  # import every world object class there is
+        pkg = importlib.import_module(package)
+        for info in pkgutil.walk_packages(pkg.__path__, package + "."):
+            importlib.import_module(info.name)
+    fields = _typed_fields()
+    assert {"x", "y", "radius"} <= fields["SimulatedObject"] and "st" in fields["SocSmallSensors"]
+    for cls in [SimulatedObject, *_subclasses(SimulatedObject)]:
+        compiled = [k for k in cls.__mro__ if k.__module__ in tbsim.COMPILED_MODULES and k.__name__ in fields]
+        typed = set().union(*(fields[k.__name__] for k in compiled))
+        for klass in cls.__mro__:
+            if klass in compiled:
+                continue  # the extension types themselves (their descriptors are the fields)
+            clash = sorted(typed & set(vars(klass)))
+            assert not clash, f"{klass.__module__}.{klass.__name__} sets {clash} as class attributes"
+
+
+def _fresh(code: str, **env: str) -> str:
+    out = subprocess.run([sys.executable, "-c", code], env={**os.environ, **env}, capture_output=True,
+                         text=True, timeout=120, check=False)
+    assert out.returncode == 0, out.stderr
+    return out.stdout.strip()
+
+
+def test_pure_python_switch_loads_the_sources() -> None:
+    code = ("import importlib, tbsim\n"
+            "print(all(importlib.import_module(m).__file__.endswith('.py') for m in tbsim.COMPILED_MODULES))\n"
+            "print(tbsim.compiled_modules(), tbsim.build())")
+    assert _fresh(code, TBSIM_PURE_PYTHON="1").splitlines() == [
+        "True", "[] pure-Python build: TBSIM_PURE_PYTHON is set"]
+
+
+def test_the_build_named_is_the_build_loaded() -> None:
+    compiled = tbsim.compiled_modules()
+    if tbsim.build() == "compiled build":
+        assert compiled == list(tbsim.COMPILED_MODULES)
+        from tbsim.geometry.vec2 import Vec2
+
+        assert type(vars(Vec2)["x"]).__name__ == "getset_descriptor"  # a typed C field
+    else:
+        assert len(compiled) < len(tbsim.COMPILED_MODULES) or "fdlibm" in tbsim.build()
