@@ -14,6 +14,7 @@ import importlib
 import os
 import sys
 from collections.abc import Sequence
+from typing import Any
 
 from tbsim import ACKNOWLEDGEMENT, __version__, build
 from tbsim.errors import TbsimError
@@ -32,6 +33,15 @@ COMMANDS = (
 )
 
 
+class _Version(argparse.Action):
+    """``--version``: the version and which build runs (found out only when asked: it imports the
+    compiled modules)."""
+
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace,
+                 values: Any, option_string: str | None = None) -> None:
+        parser.exit(message=f"tbsim {__version__} ({build()})\n{ACKNOWLEDGEMENT}\n")
+
+
 def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     """The parser; with ``only``, just that sub-command's module is imported (fast start-up)."""
     parser = argparse.ArgumentParser(
@@ -40,9 +50,7 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
         epilog=ACKNOWLEDGEMENT,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument(
-        "--version", action="version", version=f"tbsim {__version__} ({build()})\n{ACKNOWLEDGEMENT}"
-    )
+    parser.add_argument("--version", action=_Version, nargs=0, help="show the version and build, then exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMANDS:
         if only is not None and name != only:

@@ -121,3 +121,13 @@ def test_the_build_named_is_the_build_loaded() -> None:
         assert type(vars(Vec2)["x"]).__name__ == "getset_descriptor"  # a typed C field
     else:
         assert len(compiled) < len(tbsim.COMPILED_MODULES) or "fdlibm" in tbsim.build()
+
+
+@pytest.mark.parametrize("pure", [False, True])
+def test_version_names_the_build(pure: bool) -> None:
+    out = subprocess.run([sys.executable, "-m", "tbsim", "--version"], capture_output=True, text=True,
+                         env={**os.environ, "TBSIM_PURE_PYTHON": "1" if pure else ""}, timeout=120, check=False)
+    assert out.returncode == 0, out.stderr
+    first = out.stdout.splitlines()[0]
+    want = "pure-Python build: TBSIM_PURE_PYTHON is set" if pure else tbsim.build()
+    assert first == f"tbsim {tbsim.__version__} ({want})"
