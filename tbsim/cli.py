@@ -39,7 +39,8 @@ class _Version(argparse.Action):
 
     def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace,
                  values: Any, option_string: str | None = None) -> None:
-        parser.exit(message=f"tbsim {__version__} ({build()})\n{ACKNOWLEDGEMENT}\n")
+        sys.stdout.write(f"tbsim {__version__} ({build()})\n{ACKNOWLEDGEMENT}\n")
+        parser.exit()
 
 
 def build_parser(only: str | None = None) -> argparse.ArgumentParser:
