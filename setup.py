@@ -10,6 +10,8 @@ no fast-math), which the Java-exact games depend on; the C source refuses to com
 
 from __future__ import annotations
 
+import os
+import shutil
 import sys
 
 from setuptools import Extension, setup
@@ -41,7 +43,38 @@ CYTHON_MODULES = [
     "tbsim.soccer.sensors",
     "tbsim.soccer.robot",
     "tbsim.soccer.ball",
+    "tbsim.controllers.clay.node",
+    "tbsim.controllers.clay.combinators",
+    "tbsim.controllers.soccer.aik_obstacles",
 ]
+
+#: setup.cfg's package_dir mapping (tbsim.controllers lives in controllers/ in the checkout).
+MAPPED = {"tbsim.controllers.": "controllers/"}
+
+
+def source_of(module: str) -> str:
+    """The .py file of a module in the checkout."""
+    for prefix, folder in MAPPED.items():
+        if module.startswith(prefix):
+            return folder + module[len(prefix):].replace(".", "/") + ".py"
+    return module.replace(".", "/") + ".py"
+
+
+def stage_declarations(root: str) -> str:
+    """Copy the mapped packages' .pxd files under ``root`` in the installed layout, so that a
+    ``cimport tbsim.controllers...`` finds them; returns ``root``."""
+    for module in CYTHON_MODULES:
+        source = source_of(module)
+        if source.startswith(tuple(MAPPED.values())):
+            target = os.path.join(root, *module.split(".")) + ".pxd"
+            os.makedirs(os.path.dirname(target), exist_ok=True)
+            shutil.copyfile(source[:-3] + ".pxd", target)
+            parts = module.split(".")
+            for i in range(1, len(parts)):  # package markers for Cython's search
+                marker = os.path.join(root, *parts[:i], "__init__.pxd")
+                if not os.path.exists(marker):
+                    open(marker, "w").close()
+    return root
 
 EXTENSIONS = [
     Extension(
@@ -62,11 +95,12 @@ def cython_extensions() -> list[Extension]:
     except ImportError:
         print("tbsim: Cython is not installed; the per-step path installs as pure Python", file=sys.stderr)
         return []
-    modules = [Extension(name, [name.replace(".", "/") + ".py"], optional=True) for name in CYTHON_MODULES]
+    modules = [Extension(name, [source_of(name)], optional=True) for name in CYTHON_MODULES]
     try:
         return cythonize(
             modules,
             build_dir="build/cython",
+            include_path=[".", stage_declarations("build/cython-pxd")],
             language_level=3,
             # Python semantics where they differ from C's (division by zero raises, negative
             # indices wrap, None where a typed object is expected raises); types come from the

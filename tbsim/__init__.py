@@ -104,6 +104,9 @@ COMPILED_MODULES = (
     "tbsim.soccer.sensors",
     "tbsim.soccer.robot",
     "tbsim.soccer.ball",
+    "tbsim.controllers.clay.node",
+    "tbsim.controllers.clay.combinators",
+    "tbsim.controllers.soccer.aik_obstacles",
 )
 
 

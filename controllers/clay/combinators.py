@@ -16,7 +16,7 @@ not after every term.
 from __future__ import annotations
 
 import logging
-from math import sqrt
+import math
 
 from tbsim import jmath as jm
 from tbsim.geometry.units import HUGE, PI, PI2, best_turn_rad
@@ -64,7 +64,7 @@ class v_Average_vv(CachedVectorNode):
         # last.add(b); last.setr(last.r × 0.5), written out (the length is never negative)
         x = last.x = last.x + b.x
         y = last.y = last.y + b.y
-        r = sqrt(x * x + y * y)
+        r = math.sqrt(x * x + y * y)
         if r > 0:
             last.t = jm.atan2(y, x)
         heading = last.t
@@ -141,7 +141,7 @@ class v_Avoid_va(CachedVectorNode):
                 ny = ly
         if nonzero:
             heading = jm.atan2(ny, nx)
-        lr = sqrt(lx * lx + ly * ly)
+        lr = math.sqrt(lx * lx + ly * ly)
         if lr > 1.0:
             lr = maxmag
             ly = maxmag * sin(heading)
@@ -243,7 +243,7 @@ class v_Swirl_vv(CachedVectorNode):
             ox = obs.x = m * cos(a)
             x = last.x = last.x + ox
             y = last.y = last.y + oy
-            r = last.r = sqrt(x * x + y * y)
+            r = last.r = math.sqrt(x * x + y * y)
             if r > 0:
                 last.t = jm.atan2(y, x)
 
@@ -299,7 +299,7 @@ class v_StaticWeightedSum_va(CachedVectorNode):
         last.x = lx
         last.y = ly
         last.t = heading
-        last.r = sqrt(lx * lx + ly * ly)
+        last.r = math.sqrt(lx * lx + ly * ly)
 
 
 class v_Select_vai(CachedVectorNode):

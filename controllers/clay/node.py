@@ -12,7 +12,8 @@ recomputes only when ``t > lasttime`` or ``t == -1``, so at the first step (``t 
 **not** evaluated and yields the unit East vector. It always returns a new ``Vec2(last.x, last.y)`` (heading and length
 recomputed from x and y), never ``last`` itself.
 
-Writing a node: subclass :class:`CachedVectorNode` and implement
+In the compiled build (node.pxd) these are extension types; nodes written in Python subclass them
+as usual. Writing a node: subclass :class:`CachedVectorNode` and implement
 :meth:`CachedVectorNode.update`, which recomputes ``self.last`` (by assignment or in place); or
 subclass :class:`VectorNode`, :class:`BooleanNode`, :class:`IntNode` or :class:`VectorArrayNode`
 and implement ``value`` (uncached, or with a cache of your own). Nodes that compose others keep
@@ -21,12 +22,10 @@ them in ``embedded`` (Clay's fixed arrays of 20 slots; an empty slot is ``None``
 
 from __future__ import annotations
 
-from math import sqrt
+import math
 
 from tbsim import jmath as jm
 from tbsim.geometry.vec2 import Vec2
-
-_new_vec2 = Vec2.__new__
 
 #: Number of slots in Clay's ``embedded`` arrays (v_StaticWeightedSum_va, v_Select_vai, i_Merge_ba).
 MAX_EMBEDDED = 20
@@ -73,11 +72,11 @@ class CachedVectorNode(VectorNode):
         last = self.last
         x = last.x
         y = last.y
-        v = _new_vec2(Vec2)
+        v = Vec2.__new__(Vec2)
         v.x = x
         v.y = y
         v.t = jm.atan2(y, x)
-        v.r = sqrt(x * x + y * y)
+        v.r = math.sqrt(x * x + y * y)
         return v
 
     def update(self, t: int) -> None:

@@ -12,7 +12,7 @@ All angle comparisons are raw (no wrapping): the original mixes atan2 values wit
 
 from __future__ import annotations
 
-from math import sqrt
+import math
 
 from tbsim import jmath as jm
 from tbsim.geometry.units import PI
@@ -144,10 +144,10 @@ def new_obstacle(g: Vec2, p: Vec2) -> Obstacle:
         py = p.y
         sx = x1 + px
         sy = y1 + py
-        h1 = atan2(sy, sx) if sqrt(sx * sx + sy * sy) > 0.0 else atan2(y1, x1)
+        h1 = atan2(sy, sx) if math.sqrt(sx * sx + sy * sy) > 0.0 else atan2(y1, x1)
         sx = x2 + px
         sy = y2 + py
-        h2 = atan2(sy, sx) if sqrt(sx * sx + sy * sy) > 0.0 else atan2(y2, x2)
+        h2 = atan2(sy, sx) if math.sqrt(sx * sx + sy * sy) > 0.0 else atan2(y2, x2)
     else:
         h1 = atan2(y1, x1)
         h2 = atan2(y2, x2)
@@ -182,7 +182,7 @@ def free_direction(
             else:
                 dx = gx - p.x
                 dy = gy - p.y
-                if sqrt(dx * dx + dy * dy) < gr:
+                if math.sqrt(dx * dx + dy * dy) < gr:
                     list_add(obstacles, new_obstacle(goal, p))
     for p in mates:
         pr = p.r
@@ -191,7 +191,7 @@ def free_direction(
         elif pr < rng and pr < near_r:
             dx = gx - p.x
             dy = gy - p.y
-            if sqrt(dx * dx + dy * dy) < gr:
+            if math.sqrt(dx * dx + dy * dy) < gr:
                 list_add(obstacles, new_obstacle(goal, p))
     heading = goal.t
     if obstacles:
