@@ -45,7 +45,10 @@ CYTHON_MODULES = [
     "tbsim.soccer.ball",
     "tbsim.controllers.clay.node",
     "tbsim.controllers.clay.combinators",
+    "tbsim.controllers.clay.soccer",
     "tbsim.controllers.soccer.aik_obstacles",
+    "tbsim.controllers.soccer.aikhomog",
+    "tbsim.controllers.soccer.basicteam",
 ]
 
 #: setup.cfg's package_dir mapping (tbsim.controllers lives in controllers/ in the checkout).

@@ -106,7 +106,10 @@ COMPILED_MODULES = (
     "tbsim.soccer.ball",
     "tbsim.controllers.clay.node",
     "tbsim.controllers.clay.combinators",
+    "tbsim.controllers.clay.soccer",
     "tbsim.controllers.soccer.aik_obstacles",
+    "tbsim.controllers.soccer.aikhomog",
+    "tbsim.controllers.soccer.basicteam",
 )
 
 

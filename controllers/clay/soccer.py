@@ -14,7 +14,7 @@ in place; that aliasing is part of the behaviour.
 
 from __future__ import annotations
 
-from math import sqrt
+import math
 from typing import Any
 
 from tbsim import jmath as jm
@@ -25,7 +25,6 @@ from tbsim.controllers.clay.node import BooleanNode, VectorArrayNode, VectorNode
 #: Half a robot radius (0.06 / 2): how far the ball must be ahead in x to count as "behind it".
 _BEHIND_MARGIN = 0.06 / 2
 
-_new_vec2 = Vec2.__new__
 
 
 class v_Ball_r(VectorNode):
@@ -115,13 +114,13 @@ class v_SweetSpot_r(VectorNode):
             by = ball.y
             x = bx - goal.x
             y = by - goal.y
-            heading = atan2(y, x) if sqrt(x * x + y * y) > 0.0 else atan2(by, bx)
+            heading = atan2(y, x) if math.sqrt(x * x + y * y) > 0.0 else atan2(by, bx)
             x = 0.06 * jm.cos(heading) + bx
             y = 0.06 * jm.sin(heading) + by
-            r = sqrt(x * x + y * y)
+            r = math.sqrt(x * x + y * y)
             if r > 0.0:
                 heading = atan2(y, x)
-            spot = _new_vec2(Vec2)
+            spot = Vec2.__new__(Vec2)
             spot.x = x
             spot.y = y
             spot.t = heading

@@ -24,7 +24,7 @@ never changes the world in between). Only the last display text of a step is bui
 
 from __future__ import annotations
 
-from math import sqrt
+import math
 
 from tbsim import jmath as jm
 from tbsim.geometry.units import PI, PI2
@@ -49,7 +49,7 @@ RADIUS = 0.06
 GOALIE_G = 2.0
 FORCE_LIMIT = 1.0
 #: Length of the kick-position offset behind the ball: (1/√2) × 0.06 = 0.04242640687119285.
-KICK_OFFSET = (1.0 / sqrt(2)) * 0.06
+KICK_OFFSET = (1.0 / math.sqrt(2)) * 0.06
 
 _HALF_PI = PI / 2.0
 _HALF_WIDTH = FIELD_WIDTH / 2
@@ -82,103 +82,12 @@ class AIKHomoG(ControlSystem):
 
         "Behind" means nearer our own goal: smaller x for West (side −1), larger for East.
         """
-        west = self.side < 0
-        bx = ball.x
-        by = ball.y
-        br = ball.r
-        ball_back = bx < 0.0 if west else 0.0 < bx  # the ball is in our half
-        for m in mates:
-            mx = m.x
-            dx = bx - mx
-            dy = by - m.y
-            dr = sqrt(dx * dx + dy * dy)
-            if (mx < bx if west else bx < mx) and ball_back and dr < RANGE:
-                return False
-            if br >= RANGE and dr + MARGIN < br:
-                return False
-        return True
+        return _is_handler(self.side < 0, ball, mates)
 
     def _force(self, ts: int, ball: Vec2, mates: list[Vec2]) -> tuple[float, float]:
-        """The potential field (x, y) at my position; (0, 0) when I hold a role spot.
-
-        The original builds every term as a Vec2 (clone/sub/setr/add); here the same float
-        operations are written out and only the atan2 results that a later operation reads are
-        computed.
-        """
-        sin = jm.sin
-        cos = jm.cos
-        atan2 = jm.atan2
+        """The potential field (x, y) at my position; (0, 0) when I hold a role spot."""
         pos = self.robot.get_position(ts)
-        px = pos.x
-        py = pos.y
-        fx = 0.0
-        fy = 0.0
-        for m in mates:  # repulsion: clone, rotate by π, setr(1 / r²), add
-            t = m.t + PI
-            while t > PI2:
-                t -= PI2
-            while t < 0.0:
-                t += PI2
-            k = 1.0 / (m.r * m.r)
-            fx = fx + k * cos(t)
-            fy = fy + k * sin(t)
-        r1 = _HALF_WIDTH - py
-        r2 = _HALF_WIDTH + py
-        fx = fx + 0.0
-        fy = fy + (1.0 / (r2 * r2) - 1.0 / (r1 * r1))
-        r1 = _HALF_LENGTH - px
-        r2 = _HALF_LENGTH + px
-        fx = fx + (1.0 / (r2 * r2) - 1.0 / (r1 * r1))
-        fy = fy + 0.0
-
-        goalie_x = self.goalie_x
-        # gp := Vec2(goalie_x, 0) − pos; gpb := clone(ball) − gp
-        bx = ball.x - (goalie_x - px)
-        by = ball.y - (0.0 - py)
-        if (bx < 0.0) if self.side < 0 else (0.0 < bx):  # gpb.x lies nearer our own goal than 0
-            k = -1.0 if by < 0.0 else 1.0
-        else:
-            k = sin(atan2(by, bx) if sqrt(bx * bx + by * by) > 0.0 else ball.t)
-        # the goalie spot, |y| ≤ 0.25: gp := Vec2(goalie_x, (k × 0.5) / 2) − pos
-        gx = goalie_x - px
-        gy = (k * 0.5) / 2 - py
-        gr = sqrt(gx * gx + gy * gy)
-        if gr < MARGIN:
-            return 0.0, 0.0
-        for m in mates:  # _held(mates, gx, gy), written out
-            dx = m.x - gx
-            dy = m.y - gy
-            if sqrt(dx * dx + dy * dy) < MARGIN:
-                break
-        else:
-            t = atan2(gy, gx)
-            k = GOALIE_G / (gr * gr)
-            fx = fx + k * cos(t)
-            fy = fy + k * sin(t)
-
-        for spot in (self.offpos1, self.offpos2):
-            rx = spot.x - px
-            ry = spot.y - py
-            rr = sqrt(rx * rx + ry * ry)
-            if rr < MARGIN:
-                return 0.0, 0.0
-            for m in mates:  # _held(mates, rx, ry), written out
-                dx = m.x - rx
-                dy = m.y - ry
-                if sqrt(dx * dx + dy * dy) < MARGIN:
-                    held = True
-                    break
-            else:
-                held = False
-            if held:
-                fx = fx + 0.0
-                fy = fy + 0.0
-            else:
-                t = atan2(ry, rx)
-                k = GOALIE_G / (rr * rr)
-                fx = fx + k * cos(t)
-                fy = fy + k * sin(t)
-        return fx, fy
+        return _force(pos.x, pos.y, self.goalie_x, self.side < 0, self.offpos1, self.offpos2, ball, mates)
 
     # -- step ----------------------------------------------------------------------------------
     def step(self) -> int:
@@ -186,17 +95,13 @@ class AIKHomoG(ControlSystem):
         ts = robot.get_time()
         ball = robot.get_ball(ts)
         mates = robot.get_teammates(ts)
-        sin = jm.sin
-        cos = jm.cos
-        for m in mates:  # fresh copies: make them centre vectors in place (m.setr(m.r + 0.06))
-            r = m.r = m.r + RADIUS
-            t = m.t
-            m.y = r * sin(t)
-            m.x = r * cos(t)
+        _to_centres(mates)
 
-        if not self._is_handler(ball, mates):
-            fx, fy = self._force(ts, ball, mates)
-            if sqrt(fx * fx + fy * fy) < FORCE_LIMIT:
+        if not _is_handler(self.side < 0, ball, mates):
+            pos = robot.get_position(ts)
+            fx, fy = _force(pos.x, pos.y, self.goalie_x, self.side < 0, self.offpos1, self.offpos2,
+                            ball, mates)
+            if math.sqrt(fx * fx + fy * fy) < FORCE_LIMIT:
                 robot.set_steer_heading(ts, ball.t)
                 robot.set_speed(ts, 0.0)
                 robot.set_display_string("tracking ball")
@@ -232,6 +137,120 @@ class AIKHomoG(ControlSystem):
             robot.set_speed(ts, 1.0)
         robot.set_display_string(_free_direction_text(*shown))
         return OK
+
+
+def _to_centres(mates: list[Vec2]) -> None:
+    """Fresh surface vectors made centre vectors in place: m.setr(m.r + 0.06)."""
+    sin = jm.sin
+    cos = jm.cos
+    for m in mates:
+        r = m.r = m.r + RADIUS
+        t = m.t
+        m.y = r * sin(t)
+        m.x = r * cos(t)
+
+
+def _is_handler(west: bool, ball: Vec2, mates: list[Vec2]) -> bool:
+    """AIKHomoG._is_handler (a function, so that the compiled build types it).
+
+    No teammate is behind the ball and near it, nor (for a far ball) clearly nearer to it.
+
+    "Behind" means nearer our own goal: smaller x for West (side −1), larger for East.
+    """
+    bx = ball.x
+    by = ball.y
+    br = ball.r
+    ball_back = bx < 0.0 if west else 0.0 < bx  # the ball is in our half
+    for m in mates:
+        mx = m.x
+        dx = bx - mx
+        dy = by - m.y
+        dr = math.sqrt(dx * dx + dy * dy)
+        if (mx < bx if west else bx < mx) and ball_back and dr < RANGE:
+            return False
+        if br >= RANGE and dr + MARGIN < br:
+            return False
+    return True
+
+
+def _force(px: float, py: float, goalie_x: float, west: bool, offpos1: Vec2, offpos2: Vec2,
+       ball: Vec2, mates: list[Vec2]) -> tuple[float, float]:
+    """AIKHomoG._force at my position (px, py): the potential field (x, y); (0, 0) when I hold a role spot.
+
+    The original builds every term as a Vec2 (clone/sub/setr/add); here the same float
+    operations are written out and only the atan2 results that a later operation reads are
+    computed.
+    """
+    sin = jm.sin
+    cos = jm.cos
+    atan2 = jm.atan2
+    fx = 0.0
+    fy = 0.0
+    for m in mates:  # repulsion: clone, rotate by π, setr(1 / r²), add
+        t = m.t + PI
+        while t > PI2:
+            t -= PI2
+        while t < 0.0:
+            t += PI2
+        k = 1.0 / (m.r * m.r)
+        fx = fx + k * cos(t)
+        fy = fy + k * sin(t)
+    r1 = _HALF_WIDTH - py
+    r2 = _HALF_WIDTH + py
+    fx = fx + 0.0
+    fy = fy + (1.0 / (r2 * r2) - 1.0 / (r1 * r1))
+    r1 = _HALF_LENGTH - px
+    r2 = _HALF_LENGTH + px
+    fx = fx + (1.0 / (r2 * r2) - 1.0 / (r1 * r1))
+    fy = fy + 0.0
+
+    # gp := Vec2(goalie_x, 0) − pos; gpb := clone(ball) − gp
+    bx = ball.x - (goalie_x - px)
+    by = ball.y - (0.0 - py)
+    if (bx < 0.0) if west else (0.0 < bx):  # gpb.x lies nearer our own goal than 0
+        k = -1.0 if by < 0.0 else 1.0
+    else:
+        k = sin(atan2(by, bx) if math.sqrt(bx * bx + by * by) > 0.0 else ball.t)
+    # the goalie spot, |y| ≤ 0.25: gp := Vec2(goalie_x, (k × 0.5) / 2) − pos
+    gx = goalie_x - px
+    gy = (k * 0.5) / 2 - py
+    gr = math.sqrt(gx * gx + gy * gy)
+    if gr < MARGIN:
+        return 0.0, 0.0
+    for m in mates:  # _held(mates, gx, gy), written out
+        dx = m.x - gx
+        dy = m.y - gy
+        if math.sqrt(dx * dx + dy * dy) < MARGIN:
+            break
+    else:
+        t = atan2(gy, gx)
+        k = GOALIE_G / (gr * gr)
+        fx = fx + k * cos(t)
+        fy = fy + k * sin(t)
+
+    for spot in (offpos1, offpos2):
+        rx = spot.x - px
+        ry = spot.y - py
+        rr = math.sqrt(rx * rx + ry * ry)
+        if rr < MARGIN:
+            return 0.0, 0.0
+        for m in mates:  # _held(mates, rx, ry), written out
+            dx = m.x - rx
+            dy = m.y - ry
+            if math.sqrt(dx * dx + dy * dy) < MARGIN:
+                held = True
+                break
+        else:
+            held = False
+        if held:
+            fx = fx + 0.0
+            fy = fy + 0.0
+        else:
+            t = atan2(ry, rx)
+            k = GOALIE_G / (rr * rr)
+            fx = fx + k * cos(t)
+            fy = fy + k * sin(t)
+    return fx, fy
 
 
 def kick_position(ball: Vec2, target: Vec2) -> Vec2:

@@ -17,7 +17,7 @@ in the original's order. At step 0 the teammate list is empty, so nobody avoids.
 
 from __future__ import annotations
 
-from math import sqrt
+import math
 
 from tbsim import jmath as jm
 from tbsim.geometry.units import PI, PI2
@@ -43,10 +43,10 @@ def _spot_behind_ball(ball: Vec2, theirgoal: Vec2, distance: float) -> tuple[flo
     by = ball.y
     x = bx - theirgoal.x
     y = by - theirgoal.y
-    t = atan2(y, x) if sqrt(x * x + y * y) > 0 else atan2(by, bx)
+    t = atan2(y, x) if math.sqrt(x * x + y * y) > 0 else atan2(by, bx)
     y = distance * jm.sin(t) + by
     x = distance * jm.cos(t) + bx
-    if sqrt(x * x + y * y) > 0:
+    if math.sqrt(x * x + y * y) > 0:
         t = atan2(y, x)
     return x, y, t
 
@@ -64,44 +64,48 @@ class BasicTeam(ControlSystem):
         theirgoal = robot.get_opponents_goal(ts)
         mates = robot.get_teammates(ts)
 
-        closest = None
-        closest_r = 99999.0
-        for m in mates:
-            if m.r < closest_r:
-                closest = m
-                closest_r = m.r
-
-        n = robot.get_player_number(ts)
-        br = ball.r
-        if n == 3:
-            heading = _spot_behind_ball(ball, theirgoal, 0.06)[2] if br > 0.3 else ball.t
-        elif n in (0, 1, 2, 4):
-            if closest_r < AVOID_DISTANCE:
-                # away := Vec2(closest.x, closest.y); away.sett(away.t + π)
-                heading = jm.atan2(closest.y, closest.x) + PI
-                while heading > PI2:
-                    heading -= PI2
-                while heading < 0:
-                    heading += PI2
-            elif br > 0.5:
-                if n == 0:
-                    # goaliepos := Vec2(ourgoal + ball); setr(r × 0.5) keeps its heading
-                    heading = jm.atan2(ourgoal.y + ball.y, ourgoal.x + ball.x)
-                else:
-                    back_x, back_y, heading = _spot_behind_ball(ball, theirgoal, BACK_DISTANCE)
-                    if n == 2:
-                        heading = jm.atan2(back_y + WING_OFFSET, back_x)
-                    elif n == 4:
-                        heading = jm.atan2(back_y - WING_OFFSET, back_x)
-            elif br > (0.1 if n == 0 else 0.3):
-                heading = _spot_behind_ball(ball, theirgoal, 0.06)[2]
-            else:
-                heading = ball.t
-        else:
-            heading = 0.0  # no role matched (other team sizes): the original's Vec2(0, 0)
-
+        heading = _heading(robot.get_player_number(ts), ball, ourgoal, theirgoal, mates)
         robot.set_steer_heading(ts, heading)
         robot.set_speed(ts, 1.0)
         if robot.can_kick(ts):
             robot.kick(ts)
         return OK
+
+
+def _heading(n: int, ball: Vec2, ourgoal: Vec2, theirgoal: Vec2, mates: list[Vec2]) -> float:
+    """BasicTeam's heading for player ``n`` (a function, so that the compiled build types it)."""
+    closest = None
+    closest_r = 99999.0
+    for m in mates:
+        if m.r < closest_r:
+            closest = m
+            closest_r = m.r
+
+    br = ball.r
+    if n == 3:
+        heading = _spot_behind_ball(ball, theirgoal, 0.06)[2] if br > 0.3 else ball.t
+    elif n in (0, 1, 2, 4):
+        if closest_r < AVOID_DISTANCE:
+            # away := Vec2(closest.x, closest.y); away.sett(away.t + π)
+            heading = jm.atan2(closest.y, closest.x) + PI
+            while heading > PI2:
+                heading -= PI2
+            while heading < 0:
+                heading += PI2
+        elif br > 0.5:
+            if n == 0:
+                # goaliepos := Vec2(ourgoal + ball); setr(r × 0.5) keeps its heading
+                heading = jm.atan2(ourgoal.y + ball.y, ourgoal.x + ball.x)
+            else:
+                back_x, back_y, heading = _spot_behind_ball(ball, theirgoal, BACK_DISTANCE)
+                if n == 2:
+                    heading = jm.atan2(back_y + WING_OFFSET, back_x)
+                elif n == 4:
+                    heading = jm.atan2(back_y - WING_OFFSET, back_x)
+        elif br > (0.1 if n == 0 else 0.3):
+            heading = _spot_behind_ball(ball, theirgoal, 0.06)[2]
+        else:
+            heading = ball.t
+    else:
+        heading = 0.0  # no role matched (other team sizes): the original's Vec2(0, 0)
+    return heading

@@ -1,0 +1,20 @@
+# Static types for the compiled build of soccer.py: the two nodes that compute (the sweet spot and
+# the behind-the-ball test) as extension types; the pass-through sensor nodes stay Python classes.
+cimport cython
+cimport libc.math as math
+from tbsim.geometry.vec2 cimport Vec2
+from tbsim.controllers.clay.node cimport BooleanNode, VectorNode
+
+cdef double _BEHIND_MARGIN
+
+cdef class v_SweetSpot_r(VectorNode):
+    cdef public object robot, lasttime
+    cdef public Vec2 last
+    @cython.locals(ball=Vec2, goal=Vec2, bx=double, by=double, x=double, y=double, heading=double,
+                   r=double, spot=Vec2)
+    cpdef value(self, t)
+
+cdef class b_BehindBall_r(BooleanNode):
+    cdef public object robot, lasttime, val
+    @cython.locals(bx=double, gx=double)
+    cpdef value(self, t)
