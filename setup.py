@@ -51,7 +51,7 @@ CYTHON_MODULES = [
     "tbsim.controllers.soccer.basicteam",
 ]
 
-#: setup.cfg's package_dir mapping (tbsim.controllers lives in controllers/ in the checkout).
+#: Where setup.cfg maps packages from (tbsim.controllers lives in controllers/ in the checkout).
 MAPPED = {"tbsim.controllers.": "controllers/"}
 
 

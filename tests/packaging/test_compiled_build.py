@@ -45,15 +45,15 @@ def test_every_compiled_module_has_its_declarations_beside_it() -> None:
         folder = Path(spec.origin).parent
         leaf = name.rpartition(".")[2]
         assert (folder / f"{leaf}.py").is_file(), name  # the single source, readable as Python
-        if (ROOT / "setup.py").is_file():
-            assert (folder / f"{leaf}.pxd").is_file(), name
+        if (ROOT / "setup.py").is_file():  # the declarations stay in the checkout (not installed)
+            assert (ROOT / _source_path(name)).with_suffix(".pxd").is_file(), name
 
 
 def _typed_fields() -> dict[str, set[str]]:
     """Class name -> the typed field names its .pxd declares (``cdef public <type> a, b``)."""
     fields: dict[str, set[str]] = {}
     for name in tbsim.COMPILED_MODULES:
-        pxd = ROOT / (name.replace(".", "/") + ".pxd")
+        pxd = ROOT / _source_path(name).replace(".py", ".pxd")
         if not pxd.is_file():
             continue
         current = None
@@ -131,3 +131,22 @@ def test_version_names_the_build(pure: bool) -> None:
     first = out.stdout.splitlines()[0]
     want = "pure-Python build: TBSIM_PURE_PYTHON is set" if pure else tbsim.build()
     assert first == f"tbsim {tbsim.__version__} ({want})"
+
+
+def test_no_extension_in_the_checkout_is_older_than_its_sources() -> None:
+    """A stale extension would run old code while the sources say otherwise: rebuild (pip install -e .)."""
+    if not (ROOT / "setup.cfg").is_file():
+        pytest.skip("an installed package: the wheel's files carry no edit times")
+    for name in tbsim.COMPILED_MODULES:
+        source = ROOT / _source_path(name)
+        for ext in source.parent.glob(source.stem + ".*.so"):
+            for src in (source, source.with_suffix(".pxd")):
+                if src.is_file():
+                    assert ext.stat().st_mtime >= src.stat().st_mtime, (
+                        f"{ext.name} is older than {src.name}: run `pip install -e .` again")
+
+
+def _source_path(module: str) -> str:
+    if module.startswith("tbsim.controllers."):
+        return "controllers/" + module[len("tbsim.controllers."):].replace(".", "/") + ".py"
+    return module.replace(".", "/") + ".py"

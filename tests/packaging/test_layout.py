@@ -106,3 +106,5 @@ def test_a_wheel_holds_only_tbsim(tmp_path):
         # built at install time, from C sources that the wheel does not carry
         assert f"tbsim/jmath/_cfdlibm{sysconfig.get_config_var('EXT_SUFFIX')}" in names
         assert not [n for n in names if n.endswith(".c")]
+    # every compiled module's source goes too: it is the pure-Python twin (TBSIM_PURE_PYTHON)
+    assert "tbsim/geometry/vec2.py" in names and "tbsim/controllers/clay/node.py" in names

@@ -44,8 +44,10 @@ def test_stock_reference_game_in_each_build(pure: bool) -> None:
     build, result = _play(stock, TBSIM_PURE_PYTHON="1" if pure else "")
     if pure:
         assert build == "pure-Python build: TBSIM_PURE_PYTHON is set"
-    else:
+    elif not tbsim.pure_python_requested():
         assert build == tbsim.build()  # this process's build, which the rest of the suite ran
+    else:
+        assert "TBSIM_PURE_PYTHON" not in build  # the installed build, whatever it is
     (trial,) = result["trials"]
     assert trial["steps"] == 12001
     assert (trial["west"], trial["east"]) == GAME_RESULTS[("AIKHomoG", "SchemaDemo", 3)]
