@@ -35,7 +35,7 @@ TEAMBOTS_DEFAULT_PACKAGE = frozenset({
     "LoneForwardTeamHomoG", "MattiHetero", "PermHomoG", "SchemaDemo", "SchemaNewHetero",
     "SibHeteroG",
     "forage", "capturered", "captureblue", "harrassblue", "DumbNodeGen", "GainsDemo", "GainsDemo2",
-    "ControlCye", "goeast", "CyeBallNoiseSim",
+    "goeast",
 })
 
 
@@ -104,4 +104,5 @@ def test_corpus_scenes_run_or_fail_with_the_unknown_class_error(capsys):
             print("  TeamBots 2.0e classes tbsim lacks: "
                   + ", ".join(f"{n} ({c})" for n, c in missing_teambots.most_common()))
     assert not problems, "\n".join(problems)
-    assert counts["loaded and ran 5000 ms"] >= 19
+    assert not missing_teambots  # every class a TeamBots 2.0e scene names is provided
+    assert counts["loaded and ran 5000 ms"] >= 45
