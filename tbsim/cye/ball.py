@@ -61,6 +61,7 @@ class CyeBallSim(SimulatedObject):
     java_name = "CyeBallSim"
 
     def __init__(self) -> None:
+        super().__init__()
         self.pos = Vec2(0.0, 0.0)
         self.vel = Vec2(0.0, 0.0)
         self.shotclock = TIMEOUT

@@ -83,11 +83,10 @@ class SimpleCyeSim(CyeSensors, RobotCommon, SimulatedObject):
     MAX_STEER = MAX_STEER
     VISION_RANGE = VISION_RANGE
     VISION_FOV_DEG = VISION_FOV_DEG
-    radius = RADIUS
 
     def __init__(self) -> None:
-        self.x = 0.0
-        self.y = 0.0
+        super().__init__()
+        self.radius = RADIUS  # an instance field: a class attribute would hide the typed one
         self.steer = Vec2(1.0, 0.0)
         self.trailer_steer = Vec2(1.0, 0.0)
         self.tx = 1.0

@@ -1,6 +1,5 @@
 # Static types for the compiled build of vec2.py (Cython augmenting declarations): Vec2 becomes an
 # extension type whose four fields are C doubles, readable and writable from Python as before.
-cdef double PI, PI2
 
 cdef class Vec2:
     cdef public double x, y, t, r

@@ -79,8 +79,10 @@ def _subclasses(cls: type) -> list[type]:
 def test_no_class_hides_a_typed_field_behind_a_class_attribute() -> None:
     from tbsim.objects.base import SimulatedObject
 
-    world = ["tbsim.objects", "tbsim.soccer", "tbsim.forage", "tbsim.roads", "tbsim.network",
-             "tbsim.ctf", "tbsim.scenarios"]
+    front = {"render", "envs", "batch", "experiments", "commands", "dsc", "plugins", "learning", "kernel"}
+    world = [f"tbsim.{info.name}" for info in pkgutil.iter_modules(tbsim.__path__)
+             if info.ispkg and info.name not in front]  # the domains and their world objects
+    assert {"tbsim.objects", "tbsim.soccer", "tbsim.forage"} <= set(world)
     for package in world:  # import every world object class there is
         pkg = importlib.import_module(package)
         for info in pkgutil.walk_packages(pkg.__path__, package + "."):
