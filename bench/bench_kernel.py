@@ -1,6 +1,8 @@
 """Benchmark the kernel: the idle 12,001-step stock game, per-step cost split, and scaling in robots.
 
-    python bench/bench_kernel.py [--quick]
+    python bench/bench_kernel.py [--quick] [--cpu]
+
+Run it with ``TBSIM_PURE_PYTHON=1`` for the pure-Python build's figures.
 
 Prints figures; asserts nothing. Figures to compare with: the Java original runs the idle stock game
 in about 0.6 s of whole-process wall time on the developer machine (issue 3).
@@ -37,6 +39,10 @@ def whole_process(path: str, repeat: int, extra: list[str]) -> list[float]:
     return times
 
 
+#: the clock of the in-process split; ``--cpu`` makes it this process's CPU time (a loaded machine)
+CLOCK = time.perf_counter
+
+
 def split_cost(path: str, math: str, steps: int) -> tuple[float, float, int]:
     """Seconds per step in the control phase and in the physics phase (in-process)."""
     from tbsim import dsc
@@ -46,7 +52,7 @@ def split_cost(path: str, math: str, steps: int) -> tuple[float, float, int]:
     world = k.start_trial()
     ctrls = world.controllers
     movers = world.movers
-    clock = time.perf_counter
+    clock = CLOCK
     tc = tp = 0.0
     t = 0
     for _ in range(steps):
@@ -66,7 +72,11 @@ def split_cost(path: str, math: str, steps: int) -> tuple[float, float, int]:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer repeats and steps")
+    ap.add_argument("--cpu", action="store_true", help="time the per-step split in CPU seconds")
     args = ap.parse_args()
+    if args.cpu:
+        global CLOCK
+        CLOCK = time.process_time
     repeat = 2 if args.quick else 5
     with tempfile.TemporaryDirectory() as tmp:
         idle = os.path.join(tmp, "idle.dsc")
