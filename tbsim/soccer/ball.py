@@ -254,6 +254,9 @@ class GolfBallCore(SimulatedObject):
 class GolfBallSim(CentreBody, GolfBallCore):
     """The plain ball (used by ``commdemo.dsc``); also the referee (``SocRef``)."""
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     is_pushable = True
     is_pickupable = True
     has_dynamics = True

@@ -304,6 +304,9 @@ class SocSmallSim(RobotCommon, CircularBody, SocSmallBody):
     ``get_position``, ``state_text``...) win over SimulatedObject's defaults in both builds.
     """
 
+    #: reads no dictionary / --set option (see tbsim.plugins.options)
+    declared_options = ()
+
     is_obstacle = True
     is_robot = True
     has_dynamics = True
