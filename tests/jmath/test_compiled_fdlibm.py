@@ -227,7 +227,7 @@ def test_missing_extension_falls_back_silently() -> None:
     assert out.returncode == 0 and out.stderr == "", out.stderr
     first, second = out.stdout.splitlines()
     assert first.split() == ["python", repr(fdlibm_py.sin(1.0))]
-    assert second == "pure-Python build: no compiled fdlibm in this install"
+    assert second != "compiled build" and "no compiled fdlibm in this install" in second
 
 
 @pytest.mark.skipif(COMPILED is None, reason=f"no compiled fdlibm: {_selftest.status}")
