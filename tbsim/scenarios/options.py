@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
-from tbsim.errors import TbsimError
+from tbsim.errors import OptionError, TbsimError
 
 _TRUE = {"true", "yes", "on", "1", "1.0"}
 _FALSE = {"false", "no", "off", "0", "0.0"}
@@ -25,7 +25,7 @@ class OptionReader:
         self.owner = owner
 
     def _fail(self, key: str, value: str, expected: str) -> TbsimError:
-        return TbsimError(f"option {key}={value!r} ({self.owner}): expected {expected}")
+        return OptionError(f"option {key}={value!r} ({self.owner}): expected {expected}", key)
 
     def raw(self, key: str) -> str | None:
         v = self.options.get(key)
@@ -89,6 +89,15 @@ class OptionReader:
                 return canonical
         names = sorted(set(choices))
         raise self._fail(key, v, "one of " + ", ".join(names))
+
+    def path(self, key: str) -> str | None:
+        """A file name; given but empty (``--set load_weights=``) is an error, not "unset"."""
+        v = self.options.get(key)
+        if v is None:
+            return None
+        if not str(v).strip():
+            raise self._fail(key, str(v), "a file name (the value is empty)")
+        return str(v).strip()
 
     def str(self, key: str, default: str | None = None) -> str | None:
         v = self.raw(key)
