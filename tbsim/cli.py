@@ -14,8 +14,9 @@ import importlib
 import os
 import sys
 from collections.abc import Sequence
+from typing import Any
 
-from tbsim import ACKNOWLEDGEMENT, __version__
+from tbsim import ACKNOWLEDGEMENT, __version__, build
 from tbsim.errors import TbsimError
 
 #: Sub-command modules under ``tbsim.commands``, in the order ``--help`` lists them.
@@ -33,6 +34,16 @@ COMMANDS = (
 )
 
 
+class _Version(argparse.Action):
+    """``--version``: the version and which build runs (found out only when asked: it imports the
+    compiled modules)."""
+
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace,
+                 values: Any, option_string: str | None = None) -> None:
+        sys.stdout.write(f"tbsim {__version__} ({build()})\n{ACKNOWLEDGEMENT}\n")
+        parser.exit()
+
+
 def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     """The parser; with ``only``, just that sub-command's module is imported (fast start-up)."""
     parser = argparse.ArgumentParser(
@@ -41,9 +52,7 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
         epilog=ACKNOWLEDGEMENT,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument(
-        "--version", action="version", version=f"tbsim {__version__}\n{ACKNOWLEDGEMENT}"
-    )
+    parser.add_argument("--version", action=_Version, nargs=0, help="show the version and build, then exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMANDS:
         if only is not None and name != only:

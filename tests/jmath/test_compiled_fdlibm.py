@@ -3,16 +3,16 @@ accelerator never changes a result: every row of spec/fdlibm-vectors.txt and of
 data/tan-atan-vectors.txt for both implementations, special values (±0, NaN payloads, ±∞,
 subnormals, huge arguments) and random bit patterns equal between them.
 
-The compiled half skips when no accelerator can be built here (no compiler, or
-``TBSIM_NO_COMPILED_MATH`` set); under ``TBSIM_REQUIRE_ALL=1`` the first is a failure. The build machinery is tested too: the private cache, the self-test
-that rejects a wrong module, the refusal of a fast-math build, and the silent fallback.
+The compiled half skips when the install has no compiled fdlibm (a pure-Python install, or
+``TBSIM_PURE_PYTHON`` / ``TBSIM_NO_COMPILED_MATH`` set). The loader is tested too: the self-test
+that rejects a wrong module, the environment switches, and the silent fallback when the extension
+is missing.
 """
 
 from __future__ import annotations
 
 import math
 import os
-import stat
 import struct
 import subprocess
 import sys
@@ -25,7 +25,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tbsim import jmath
-from tbsim.jmath import _cbuild, fdlibm, fdlibm_py
+from tbsim.jmath import _selftest, fdlibm, fdlibm_py
 
 CHECKOUT = Path(__file__).resolve().parents[2]
 SPEC_VECTORS = CHECKOUT.parent / "shared" / "spec" / "fdlibm-vectors.txt"
@@ -37,16 +37,14 @@ _F64 = struct.Struct(">d")
 _DEFAULT_NAN_BITS = _U64.unpack(_F64.pack(math.inf - math.inf))[0]
 _NAN_BITS_COMPARABLE = _DEFAULT_NAN_BITS == 0xFFF8000000000000  # the Java vectors' x86-64 NaN
 
-COMPILED = _cbuild.load_compiled()
-#: why the compiled half cannot run: the build's own status (no compiler, or TBSIM_NO_COMPILED_MATH
-#: set, which the suite's conftest counts as a deliberate opt-out); a skip under TBSIM_REQUIRE_ALL=1
-#: otherwise fails
-NO_COMPILED = (f"opted out: {_cbuild.status}" if _cbuild.disabled_by_environment()
-               else f"no compiled fdlibm (needs a C compiler): {_cbuild.status}")
-needs_compiled = pytest.mark.skipif(COMPILED is None, reason=NO_COMPILED)
+COMPILED = _selftest.load_compiled()
+#: why the compiled half cannot run: switched off on purpose (an opt-out the suite's conftest
+#: allows), or an install without the extension (a failure under TBSIM_REQUIRE_ALL=1)
+NO_COMPILED = (f"opted out: {_selftest.status}" if _selftest.disabled_by_environment()
+               else f"no compiled fdlibm in this install: {_selftest.status}")
 IMPLEMENTATIONS = {
     "python": fdlibm_py,
-    "compiled": pytest.param(COMPILED, marks=needs_compiled),
+    "compiled": pytest.param(COMPILED, marks=pytest.mark.skipif(COMPILED is None, reason=NO_COMPILED)),
 }
 
 
@@ -79,7 +77,7 @@ SPEC_CASES: dict[str, tuple[int, Callable[[ModuleType, float, float, float], flo
 }
 
 
-@pytest.mark.skipif(not SPEC_VECTORS.is_file(), reason=f"needs ../shared: {SPEC_VECTORS} not found")
+@pytest.mark.skipif(not SPEC_VECTORS.is_file(), reason=f"{SPEC_VECTORS} not found")
 @pytest.mark.parametrize("impl", list(IMPLEMENTATIONS.values()), ids=list(IMPLEMENTATIONS))
 @pytest.mark.parametrize("name", list(SPEC_CASES))
 def test_every_spec_vector_row_matches_java_bits(impl: ModuleType, name: str) -> None:
@@ -115,7 +113,7 @@ SPECIAL_ARGUMENTS = [
 ]
 
 
-@needs_compiled
+@pytest.mark.skipif(COMPILED is None, reason="no compiled fdlibm here")
 @pytest.mark.parametrize("name", [n for n in FUNCTIONS if n != "atan2"])
 def test_compiled_equals_python_on_special_values(name: str) -> None:
     c, p = getattr(COMPILED, name), getattr(fdlibm_py, name)
@@ -124,7 +122,7 @@ def test_compiled_equals_python_on_special_values(name: str) -> None:
             assert _bits(c(a)) == _bits(p(a)), f"{name}({a!r}) [{_bits(a):016x}]"
 
 
-@needs_compiled
+@pytest.mark.skipif(COMPILED is None, reason="no compiled fdlibm here")
 def test_compiled_atan2_equals_python_on_all_pairs_of_special_values() -> None:
     args = SPECIAL_ARGUMENTS + [-x for x in SPECIAL_ARGUMENTS]
     for y in args:
@@ -132,7 +130,7 @@ def test_compiled_atan2_equals_python_on_all_pairs_of_special_values() -> None:
             assert _bits(COMPILED.atan2(y, x)) == _bits(fdlibm_py.atan2(y, x)), f"atan2({y!r}, {x!r})"
 
 
-@needs_compiled
+@pytest.mark.skipif(COMPILED is None, reason="no compiled fdlibm here")
 def test_compiled_documented_special_results() -> None:
     c = COMPILED
     assert _bits(c.sin(-0.0)) == _bits(-0.0) and _bits(c.tan(-0.0)) == _bits(-0.0)
@@ -155,7 +153,7 @@ any_double = st.integers(min_value=0, max_value=2**64 - 1).map(_f)
 angle = st.floats(min_value=-1e7, max_value=1e7)
 
 
-@needs_compiled
+@pytest.mark.skipif(COMPILED is None, reason="no compiled fdlibm here")
 @pytest.mark.parametrize("name", [n for n in FUNCTIONS if n != "atan2"])
 @given(st.one_of(any_double, angle))
 @settings(max_examples=1500, deadline=None)
@@ -163,14 +161,14 @@ def test_compiled_equals_python_on_random_doubles(name: str, x: float) -> None:
     assert _bits(getattr(COMPILED, name)(x)) == _bits(getattr(fdlibm_py, name)(x))
 
 
-@needs_compiled
+@pytest.mark.skipif(COMPILED is None, reason="no compiled fdlibm here")
 @given(st.one_of(any_double, angle), st.one_of(any_double, angle))
 @settings(max_examples=3000, deadline=None)
 def test_compiled_atan2_equals_python_on_random_doubles(y: float, x: float) -> None:
     assert _bits(COMPILED.atan2(y, x)) == _bits(fdlibm_py.atan2(y, x))
 
 
-@needs_compiled
+@pytest.mark.skipif(COMPILED is None, reason="no compiled fdlibm here")
 def test_compiled_equals_python_next_to_multiples_of_half_pi() -> None:
     """Where the reduction cancels (fdlibm's second and third rounds), up to 2^19·π/2 and beyond."""
     for n in [*range(1, 200), 1000, 4096, 65535, 333333, 524287, 524288, 700000, 2**30, 2**50]:
@@ -182,30 +180,27 @@ def test_compiled_equals_python_next_to_multiples_of_half_pi() -> None:
 
 
 def test_self_test_vectors_are_the_python_ports_results() -> None:
-    assert len(_cbuild.SELF_TEST_VECTORS) >= 40
-    assert {name for name, _, _ in _cbuild.SELF_TEST_VECTORS} == set(FUNCTIONS)
-    assert _cbuild.self_test(fdlibm_py) is None
+    assert len(_selftest.SELF_TEST_VECTORS) >= 40
+    assert {name for name, _, _ in _selftest.SELF_TEST_VECTORS} == set(FUNCTIONS)
+    assert _selftest.self_test(fdlibm_py) is None
 
 
 def test_self_test_rejects_a_module_one_ulp_off() -> None:
     wrong = SimpleNamespace(**{n: getattr(fdlibm_py, n) for n in FUNCTIONS})
     wrong.sin = lambda x: math.nextafter(fdlibm_py.sin(x), math.inf) if x != 0.0 else x
-    problem = _cbuild.self_test(wrong)  # type: ignore[arg-type]
+    problem = _selftest.self_test(wrong)  # type: ignore[arg-type]
     assert problem is not None and problem.startswith("sin(")
     wrong.sin, wrong.atan2 = fdlibm_py.sin, math.atan2
-    assert _cbuild.self_test(wrong) is not None  # type: ignore[arg-type]
+    assert _selftest.self_test(wrong) is not None  # type: ignore[arg-type]
 
 
 def test_implementation_reports_what_fdlibm_exports() -> None:
-    if _cbuild.disabled_by_environment():
-        assert (jmath.implementation(), COMPILED) == ("python", None)
-        assert fdlibm.sin is fdlibm_py.sin and fdlibm.atan2 is fdlibm_py.atan2
-    elif COMPILED is not None:
+    assert jmath.implementation() == fdlibm.IMPLEMENTATION
+    if COMPILED is not None and not _selftest.disabled_by_environment():
         assert jmath.implementation() == "compiled"
         assert type(fdlibm.sin).__name__ == "builtin_function_or_method"
-        assert fdlibm.sin is not fdlibm_py.sin
-    else:  # no compiler: the silent fallback
-        assert jmath.implementation() == "python" and fdlibm.sin is fdlibm_py.sin
+    elif fdlibm.IMPLEMENTATION == "python":
+        assert fdlibm.sin is fdlibm_py.sin
 
 
 def _run(code: str, **env: str) -> subprocess.CompletedProcess[str]:
@@ -214,68 +209,39 @@ def _run(code: str, **env: str) -> subprocess.CompletedProcess[str]:
                           text=True, timeout=120, check=False)
 
 
-def test_environment_variable_forces_python_in_a_fresh_process() -> None:
-    out = _run("from tbsim import jmath; from tbsim.jmath import _cbuild; print(jmath.implementation()); "
-               "print(_cbuild.status)", TBSIM_NO_COMPILED_MATH="1")
+@pytest.mark.parametrize("variable", ["TBSIM_PURE_PYTHON", "TBSIM_NO_COMPILED_MATH"])
+def test_environment_variable_forces_python_in_a_fresh_process(variable: str) -> None:
+    out = _run("from tbsim import jmath; from tbsim.jmath import _selftest; print(jmath.implementation()); "
+               "print(_selftest.status)", **{variable: "1"})
     assert out.returncode == 0, out.stderr
-    assert out.stdout.splitlines() == ["python", "python: TBSIM_NO_COMPILED_MATH is set"]
+    assert out.stdout.splitlines() == ["python", f"python: {variable} is set"]
 
 
-def test_unusable_cache_directory_falls_back_silently(tmp_path: Path) -> None:
-    blocker = tmp_path / "a-file"
-    blocker.write_text("not a directory")
-    out = _run("from tbsim import jmath; jmath.use('exact'); print(jmath.implementation(), jmath.sin(1.0))",
-               XDG_CACHE_HOME=str(blocker / "cache"), TBSIM_NO_COMPILED_MATH="")
+def test_missing_extension_falls_back_silently() -> None:
+    blocker = ("import sys\n"
+               "class Block:\n"
+               "    def find_spec(self, name, path=None, target=None):\n"
+               "        if name == 'tbsim.jmath._cfdlibm': raise ImportError(name)\n"
+               "sys.meta_path.insert(0, Block())\n"
+               "import tbsim; from tbsim import jmath; jmath.use('exact')\n"
+               "print(jmath.implementation(), repr(jmath.sin(1.0))); print(tbsim.build())\n")
+    out = _run(blocker, TBSIM_PURE_PYTHON="", TBSIM_NO_COMPILED_MATH="")
     assert out.returncode == 0 and out.stderr == "", out.stderr
-    assert out.stdout.split() == ["python", repr(fdlibm_py.sin(1.0))]
+    first, second = out.stdout.splitlines()
+    assert first.split() == ["python", repr(fdlibm_py.sin(1.0))]
+    assert second != "compiled build" and "no compiled fdlibm in this install" in second
 
 
-@needs_compiled
-def test_fresh_build_goes_to_a_private_keyed_cache_then_loads_from_it(tmp_path: Path,
-                                                                      monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    module = _cbuild.load_compiled()
-    assert module is not None and _cbuild.status.startswith("compiled: built ")
-    directory = tmp_path / "tbsim"
-    assert stat.S_IMODE(directory.stat().st_mode) == 0o700
-    built = sorted(p.name for p in directory.iterdir())
-    assert len(built) == 1 and built[0].startswith("_cfdlibm-"), built  # no temporary file left behind
-    assert _cbuild.self_test(module) is None
-    assert _cbuild.load_compiled() is not None and _cbuild.status.startswith("compiled: cached ")
-
-
-@needs_compiled
-def test_fast_math_build_is_refused_and_falls_back(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    monkeypatch.setattr(_cbuild, "CFLAGS", ("-O2", "-ffast-math"))
-    assert _cbuild.load_compiled() is None
-    assert _cbuild.status.startswith("python: OSError: compiler exit")
-    assert list((tmp_path / "tbsim").iterdir()) == []  # the temporary output is removed
-
-
-@needs_compiled
-def test_a_module_failing_its_self_test_is_discarded_and_not_rebuilt(tmp_path: Path,
-                                                                    monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    broken = list(_cbuild.SELF_TEST_VECTORS)
+@pytest.mark.skipif(COMPILED is None, reason=NO_COMPILED)
+def test_a_module_failing_its_self_test_is_not_used(monkeypatch: pytest.MonkeyPatch) -> None:
+    broken = list(_selftest.SELF_TEST_VECTORS)
     name, args, want = broken[5]
     broken[5] = (name, args, (want or 0) ^ 1)  # a wrong expectation stands for a miscompiled module
-    monkeypatch.setattr(_cbuild, "SELF_TEST_VECTORS", tuple(broken))
-    assert _cbuild.load_compiled() is None and "self-test" in _cbuild.status
-    assert _cbuild.load_compiled() is None and "failed its self-test earlier" in _cbuild.status
+    monkeypatch.setattr(_selftest, "SELF_TEST_VECTORS", tuple(broken))
+    assert _selftest.load_compiled() is None and "self-test" in _selftest.status
 
 
-
-@needs_compiled
-def test_a_damaged_cached_module_is_rebuilt(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
-    assert _cbuild.load_compiled() is not None
-    (cached,) = (tmp_path / "tbsim").iterdir()
-    damaged = tmp_path / "damaged"
-    damaged.write_bytes(b"not a shared object")
-    damaged.chmod(0o700)
-    os.replace(damaged, cached)  # a new file: never rewrite one a process may have mapped
-    out = _run("from tbsim import jmath; from tbsim.jmath import _cbuild; print(jmath.implementation()); "
-               "print(_cbuild.status)", XDG_CACHE_HOME=str(tmp_path), TBSIM_NO_COMPILED_MATH="")
-    assert out.returncode == 0, out.stderr
-    assert out.stdout.splitlines()[0] == "compiled" and out.stdout.splitlines()[1].startswith("compiled: built ")
+def test_nothing_is_compiled_at_run_time() -> None:
+    """The extension comes from the install (setup.py); the loader only imports it."""
+    source = Path(_selftest.__file__).read_text(encoding="utf-8")
+    assert "subprocess" not in source and "sysconfig" not in source

@@ -1,0 +1,119 @@
+"""tbsim's compiled extensions, built by ``pip install .``; every other packaging fact is in setup.cfg.
+
+Two kinds: the C fdlibm (``tbsim/jmath/_cfdlibm.c``) and the per-step path, compiled by Cython from
+the very ``.py`` files that run interpreted, with the static types in the ``.pxd`` files beside
+them (Cython's augmenting declarations). The extensions only speed tbsim up: each has a pure-Python
+twin that gives the same bits. So a failed extension build (no C compiler, no Python headers, no
+Cython) is a warning, and the package installs pure Python for it. The C flags keep IEEE double arithmetic exact (no FMA contraction, no excess precision,
+no fast-math), which the Java-exact games depend on; the C source refuses to compile without them.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import sys
+
+from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
+
+#: GCC and Clang: each double operation rounded on its own (Clang ignores the last flag, with a warning).
+IEEE_FLAGS_UNIX = ["-O2", "-fno-fast-math", "-ffp-contract=off", "-fexcess-precision=standard"]
+#: MSVC: /fp:precise never contracts to FMA unless /fp:contract is given; x64 has no x87 excess precision.
+IEEE_FLAGS_MSVC = ["/O2", "/fp:precise"]
+
+
+class IeeeBuildExt(build_ext):
+    """build_ext with the IEEE flags of the compiler in use, and failures that only warn."""
+
+    def build_extension(self, ext: Extension) -> None:
+        flags = IEEE_FLAGS_MSVC if self.compiler.compiler_type == "msvc" else IEEE_FLAGS_UNIX
+        ext.extra_compile_args = [*flags, *ext.extra_compile_args]
+        try:
+            super().build_extension(ext)
+        except Exception as exc:  # noqa: BLE001 - any failure: install the pure-Python twin instead
+            self.warn(f"tbsim: building {ext.name} failed ({exc}); installing pure Python for it")
+
+
+#: The modules Cython compiles (tbsim.COMPILED_MODULES lists the same; a test compares the two).
+#: Compiled together because they build each other's objects (typed classes are closed types).
+CYTHON_MODULES = [
+    "tbsim.geometry.vec2",
+    "tbsim.objects.base",
+    "tbsim.soccer.sensors",
+    "tbsim.soccer.robot",
+    "tbsim.soccer.ball",
+    "tbsim.controllers.clay.node",
+    "tbsim.controllers.clay.combinators",
+    "tbsim.controllers.clay.soccer",
+    "tbsim.controllers.soccer.aik_obstacles",
+    "tbsim.controllers.soccer.aikhomog",
+    "tbsim.controllers.soccer.basicteam",
+]
+
+#: Where setup.cfg maps packages from (tbsim.controllers lives in controllers/ in the checkout).
+MAPPED = {"tbsim.controllers.": "controllers/"}
+
+
+def source_of(module: str) -> str:
+    """The .py file of a module in the checkout."""
+    for prefix, folder in MAPPED.items():
+        if module.startswith(prefix):
+            return folder + module[len(prefix):].replace(".", "/") + ".py"
+    return module.replace(".", "/") + ".py"
+
+
+def stage_declarations(root: str) -> str:
+    """Copy the mapped packages' .pxd files under ``root`` in the installed layout, so that a
+    ``cimport tbsim.controllers...`` finds them; returns ``root``."""
+    for module in CYTHON_MODULES:
+        source = source_of(module)
+        if source.startswith(tuple(MAPPED.values())):
+            target = os.path.join(root, *module.split(".")) + ".pxd"
+            os.makedirs(os.path.dirname(target), exist_ok=True)
+            shutil.copyfile(source[:-3] + ".pxd", target)
+            parts = module.split(".")
+            for i in range(1, len(parts)):  # package markers for Cython's search
+                marker = os.path.join(root, *parts[:i], "__init__.pxd")
+                if not os.path.exists(marker):
+                    open(marker, "w").close()
+    return root
+
+EXTENSIONS = [
+    Extension(
+        "tbsim.jmath._cfdlibm",
+        sources=["tbsim/jmath/_cfdlibm.c"],
+        depends=["tbsim/jmath/_cfdlibm_trig.c", "tbsim/jmath/_cfdlibm_inverse.c"],
+        libraries=[] if sys.platform == "win32" else ["m"],
+        optional=True,
+    ),
+]
+
+
+
+def cython_extensions() -> list[Extension]:
+    """The Cython modules as C extensions, or none (with a warning) when Cython is missing."""
+    try:
+        from Cython.Build import cythonize
+    except ImportError:
+        print("tbsim: Cython is not installed; the per-step path installs as pure Python", file=sys.stderr)
+        return []
+    modules = [Extension(name, [source_of(name)], optional=True) for name in CYTHON_MODULES]
+    try:
+        return cythonize(
+            modules,
+            build_dir="build/cython",
+            include_path=[".", stage_declarations("build/cython-pxd")],
+            language_level=3,
+            # Python semantics where they differ from C's (division by zero raises, negative
+            # indices wrap, None where a typed object is expected raises); types come from the
+            # .pxd files only, never from the annotations.
+            compiler_directives={"annotation_typing": False, "binding": True, "nonecheck": True},
+            quiet=True,
+        )
+    except Exception as exc:  # noqa: BLE001 - a Cython error: install those modules pure
+        print(f"tbsim: Cython failed ({exc}); the per-step path installs as pure Python", file=sys.stderr)
+        return []
+
+
+setup(ext_modules=[*EXTENSIONS, *cython_extensions()], cmdclass={"build_ext": IeeeBuildExt})
