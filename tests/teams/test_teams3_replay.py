@@ -38,7 +38,7 @@ def _params():
     for g in GAMES:
         marks = [pytest.mark.slow]
         if g["seed"] != 1 and not ALL:
-            marks.append(pytest.mark.skip(reason="seeds 2-6 need TBSIM_ALL_TEAMS3_GAMES=1"))
+            marks.append(pytest.mark.skip(reason="opted out: seeds 2-6 run with TBSIM_ALL_TEAMS3_GAMES=1"))
         yield pytest.param(g, id=_id(g), marks=marks)
 
 
