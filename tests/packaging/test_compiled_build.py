@@ -100,7 +100,7 @@ def test_no_class_hides_a_typed_field_behind_a_class_attribute() -> None:
 
 
 def _fresh(code: str, **env: str) -> str:
-    out = subprocess.run([sys.executable, "-c", code], env={**os.environ, **env}, capture_output=True,
+    out = subprocess.run([sys.executable, "-P", "-c", code], env={**os.environ, **env}, capture_output=True,
                          text=True, timeout=120, check=False)
     assert out.returncode == 0, out.stderr
     return out.stdout.strip()
@@ -127,7 +127,7 @@ def test_the_build_named_is_the_build_loaded() -> None:
 
 @pytest.mark.parametrize("pure", [False, True])
 def test_version_names_the_build(pure: bool) -> None:
-    out = subprocess.run([sys.executable, "-m", "tbsim", "--version"], capture_output=True, text=True,
+    out = subprocess.run([sys.executable, "-P", "-m", "tbsim", "--version"], capture_output=True, text=True,
                          env={**os.environ, "TBSIM_PURE_PYTHON": "1" if pure else ""}, timeout=120, check=False)
     assert out.returncode == 0, out.stderr
     first = out.stdout.splitlines()[0]

@@ -28,7 +28,7 @@ print(json.dumps(result.to_json_dict()))
 
 
 def _play(stock: Path, **env: str) -> tuple[str, dict]:
-    out = subprocess.run([sys.executable, "-c", GAME, str(stock)], env={**os.environ, **env},
+    out = subprocess.run([sys.executable, "-P", "-c", GAME, str(stock)], env={**os.environ, **env},
                          capture_output=True, text=True, timeout=600, check=False)
     assert out.returncode == 0, out.stderr
     build, result = out.stdout.splitlines()[-2:]
