@@ -77,7 +77,7 @@ SPEC_CASES: dict[str, tuple[int, Callable[[ModuleType, float, float, float], flo
 }
 
 
-@pytest.mark.skipif(not SPEC_VECTORS.is_file(), reason=f"{SPEC_VECTORS} not found")
+@pytest.mark.skipif(not SPEC_VECTORS.is_file(), reason=f"needs ../shared: {SPEC_VECTORS} not found")
 @pytest.mark.parametrize("impl", list(IMPLEMENTATIONS.values()), ids=list(IMPLEMENTATIONS))
 @pytest.mark.parametrize("name", list(SPEC_CASES))
 def test_every_spec_vector_row_matches_java_bits(impl: ModuleType, name: str) -> None:
