@@ -29,7 +29,7 @@ from typing import TYPE_CHECKING, Any
 
 from tbsim import jmath as jm
 from tbsim.communication import Transceiver
-from tbsim.forage.robot import _recompute_polar, _velocity_and_move
+from tbsim.forage.robot import SimpleN150Sim, _recompute_polar, _velocity_and_move
 from tbsim.forage.sensors import N150Sensors, reach_box
 from tbsim.geometry.units import PI2, best_turn_rad, clip_rad
 from tbsim.geometry.vec2 import Vec2
@@ -121,16 +121,8 @@ class RescueVanSim(N150Sensors, RobotCommon, CircularBody, SimulatedObject):
         self.transceiver.bind_team(team, team[0].id if team else 0)
         self._fleet = [o for o in world.objects if isinstance(o, RescueVanSim)]
 
-    def _sett_steer(self, t: float) -> None:
-        """``steer.sett(t)``: normalise to [0, 2π], rebuild x, y from the (unit) length."""
-        while t > PI2:
-            t -= PI2
-        while t < 0:
-            t += PI2
-        self.st = t
-        r = self.sr
-        self.sy = r * jm.sin(t)
-        self.sx = r * jm.cos(t)
+    #: ``steer.sett(t)``, the same as the forage robot's (the van is an N150 body)
+    _sett_steer = SimpleN150Sim._sett_steer
 
     # -- physics ---------------------------------------------------------------------------
     def step(self, dt_ms: int, world: "World") -> None:
