@@ -20,7 +20,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from tbsim.errors import TbsimWarning
 
@@ -143,20 +143,15 @@ def scene_name_warnings(scene: "Scene", registry: "Registry") -> list[TbsimWarni
         if isinstance(e, RobotEntity):
             note = resolve_object(registry, "robot", e.robot_class)
             if note:
-                out.append(TbsimWarning(note, e.pos, source_line(scene, e.pos)))
+                out.append(TbsimWarning(note, e.pos, scene.source_line(e.pos)))
             robot_factory = registry.lookup("robot", e.robot_class)
             if robot_factory is None:
                 continue
             res = resolve_control(registry, e.control_class, robot_factory(), scene.path)
             if res is not None and res.note:
-                out.append(TbsimWarning(res.note, e.control_pos, source_line(scene, e.control_pos)))
+                out.append(TbsimWarning(res.note, e.control_pos, scene.source_line(e.control_pos)))
         elif isinstance(e, (ObjectEntity, LinearObjectEntity)):
             note = resolve_object(registry, "object", e.class_name)
             if note:
-                out.append(TbsimWarning(note, e.pos, source_line(scene, e.pos)))
+                out.append(TbsimWarning(note, e.pos, scene.source_line(e.pos)))
     return out
-
-
-def source_line(scene: "Scene", pos: Any) -> str | None:
-    """The text of the line ``pos`` points at, from the text the scene was parsed from."""
-    return scene.source_line(pos)
