@@ -29,13 +29,13 @@ from tbsim.controllers.clay import (
     v_LinearAttraction_v,
     v_OurGoal_r,
     v_Select_vai,
-    v_StaticWeightedSum_va,
     v_SweetSpot_r,
     v_Swirl_vv,
     v_TheirGoal_r,
     va_Opponents_r,
     va_Teammates_r,
 )
+from tbsim.controllers.forage.common import weighted_sum
 from tbsim.kernel.control import OK, ControlSystem
 
 log = logging.getLogger("tbsim.controllers.soccer.schemademo")
@@ -45,12 +45,6 @@ _BEHIND_TEXT = "get behind ball"
 _GOALIE_TEXT = "move to backfield"
 _FIELD_TEXT = "move to ball"
 
-
-def _weighted_sum(*terms: tuple[object, float]) -> v_StaticWeightedSum_va:
-    wsum = v_StaticWeightedSum_va()
-    for node, weight in terms:
-        wsum.add_term(node, weight)  # type: ignore[arg-type]
-    return wsum
 
 
 class SchemaDemo(ControlSystem):
@@ -85,9 +79,9 @@ class SchemaDemo(ControlSystem):
         swirl_ball = v_Swirl_vv(0.5, 0.0, ball, halfway)
         to_back = v_LinearAttraction_v(0.3, 0.2, our_goal)
 
-        go_to_ball = _weighted_sum((avoid_mates, 0.8), (to_sweet_spot, 1.0))
-        get_behind = _weighted_sum((avoid_mates, 0.8), (swirl_ball, 1.2), (to_halfway, 1.0))
-        backfield = _weighted_sum((to_ball, 1.0), (to_back, 1.2))
+        go_to_ball = weighted_sum((avoid_mates, 0.8), (to_sweet_spot, 1.0))
+        get_behind = weighted_sum((avoid_mates, 0.8), (swirl_ball, 1.2), (to_halfway, 1.0))
+        backfield = weighted_sum((to_ball, 1.0), (to_back, 1.2))
 
         steering = v_Select_vai(state)
         self.is_goalie = robot.get_player_number(-1) == 0

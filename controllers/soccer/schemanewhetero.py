@@ -36,7 +36,6 @@ from tbsim.controllers.clay import (
     v_LinearAttraction_v,
     v_OurGoal_r,
     v_Select_vai,
-    v_StaticWeightedSum_va,
     v_SweetSpot_r,
     v_Swirl_vv,
     v_TheirGoal_r,
@@ -44,6 +43,7 @@ from tbsim.controllers.clay import (
     va_Subtract_vav,
     va_Teammates_r,
 )
+from tbsim.controllers.forage.common import weighted_sum
 from tbsim.kernel.control import OK, ControlSystem
 
 log = logging.getLogger("tbsim.controllers.soccer.schemanewhetero")
@@ -52,12 +52,6 @@ RADIUS = 0.06
 #: Ball centre this near to mine counts as "close".
 CLOSE = 0.05
 
-
-def _weighted_sum(*terms: tuple[object, float]) -> v_StaticWeightedSum_va:
-    wsum = v_StaticWeightedSum_va()
-    for node, weight in terms:
-        wsum.add_term(node, weight)  # type: ignore[arg-type]
-    return wsum
 
 
 def display_text(state: int) -> str:
@@ -115,11 +109,11 @@ class SchemaNewHetero(ControlSystem):
         to_back = v_LinearAttraction_v(0.3, 0.2, our_goal)
         to_down = v_LinearAttraction_v(0.3, 0.2, their_goal)
 
-        go_to_ball = _weighted_sum((avoid_mates, 0.8), (to_sweet_spot, 1.0))
-        _weighted_sum((avoid_mates, 0.8), (to_block, 1.2), (swirl_block, 1.0))  # never selected
-        get_behind = _weighted_sum((avoid_mates, 0.8), (swirl_ball, 1.2), (to_halfway, 1.0))
-        backfield = _weighted_sum((to_ball, 1.0), (to_back, 1.2))
-        downfield = _weighted_sum((avoid_opps, 1.0), (to_down, 1.2))
+        go_to_ball = weighted_sum((avoid_mates, 0.8), (to_sweet_spot, 1.0))
+        weighted_sum((avoid_mates, 0.8), (to_block, 1.2), (swirl_block, 1.0))  # never selected
+        get_behind = weighted_sum((avoid_mates, 0.8), (swirl_ball, 1.2), (to_halfway, 1.0))
+        backfield = weighted_sum((to_ball, 1.0), (to_back, 1.2))
+        downfield = weighted_sum((avoid_opps, 1.0), (to_down, 1.2))
 
         steering = v_Select_vai(state)
         if robot.get_player_number(-1) == 0:
