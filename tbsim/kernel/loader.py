@@ -67,31 +67,23 @@ def controller_error(
     )
 
 
-def positioned(exc: TbsimError, scene: "Scene", options: Mapping[str, str] | None) -> TbsimError:
-    """A user error a control system raised, pointed at its cause: a bad option at the --set
-    that gave it, or at the ``dictionary`` line that did."""
-    if not isinstance(exc, OptionError) or exc.pos is not None:
-        return exc
-    if options and exc.key in options:
-        return OptionError(f"--set {exc.key}={options[exc.key]}: {exc.message}", exc.key)
-    pos = scene.settings_pos(f"dictionary {exc.key}")
-    if pos is None:
-        return exc
-    return OptionError(exc.message, exc.key, pos, _source_line(scene, pos))
-
-
-def _input_error(scene: "Scene", e: "RobotEntity", exc: TbsimError,
-                 options: Mapping[str, str] | None) -> TbsimError:
-    """A control system refusing its input (a bad option, a missing weights file) with tbsim's
-    own error: the user's mistake (exit 2), never the control system's crash. A bad option points
-    at its ``--set`` or ``dictionary`` line (:func:`positioned`); anything else without a position
-    of its own is shown at the robot's control class."""
-    exc = positioned(exc, scene, options)
+def positioned(exc: TbsimError, scene: "Scene", options: Mapping[str, str] | None,
+               at: SourcePos | None = None) -> TbsimError:
+    """A user error a control system raised (a bad option, a missing weights file), pointed at
+    its cause: a bad option at the ``--set`` that gave it (which has no position in the file) or
+    at the ``dictionary`` line that did; anything else without a position of its own at ``at``
+    (the robot line's control class, when there is one). Never the control system's crash."""
     if isinstance(exc, ControllerError) or exc.pos is not None:
         return exc
-    if isinstance(exc, OptionError) and exc.message.startswith("--set "):
+    if isinstance(exc, OptionError):
+        if options and exc.key in options:
+            return OptionError(f"--set {exc.key}={options[exc.key]}: {exc.message}", exc.key)
+        pos = scene.settings_pos(f"dictionary {exc.key}")
+        if pos is not None:
+            return OptionError(exc.message, exc.key, pos, _source_line(scene, pos))
+    if at is None:
         return exc
-    return TbsimError(exc.message, e.control_pos, _source_line(scene, e.control_pos))
+    return TbsimError(exc.message, at, _source_line(scene, at))
 
 
 def _source_line(scene: "Scene", pos: SourcePos | None) -> str | None:
@@ -152,7 +144,7 @@ def build_world(
             try:
                 controller.init()
             except TbsimError as exc:
-                raise _input_error(scene, e, exc, options) from None
+                raise positioned(exc, scene, options, at=e.control_pos) from None
             except (Exception, SystemExit) as exc:
                 raise controller_error(e, ident, exc, "init") from exc
             world.objects.append(robot)
@@ -196,7 +188,7 @@ def build_world(
         try:
             controller.configure()
         except TbsimError as exc:
-            raise _input_error(scene, e, exc, options) from None
+            raise positioned(exc, scene, options, at=e.control_pos) from None
         except (Exception, SystemExit) as exc:
             raise controller_error(e, controller.robot.id, exc, "configure") from exc
     return world, next_seed
