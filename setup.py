@@ -49,6 +49,10 @@ CYTHON_MODULES = [
     "tbsim.controllers.soccer.aik_obstacles",
     "tbsim.controllers.soccer.aikhomog",
     "tbsim.controllers.soccer.basicteam",
+    # -- the learning path (issue 14): tile coding, traces, weight rows --
+    "tbsim.learning.grid",
+    "tbsim.learning.traces",
+    "tbsim.learning.rows",
 ]
 
 #: Where setup.cfg maps packages from (tbsim.controllers lives in controllers/ in the checkout).

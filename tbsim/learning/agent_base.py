@@ -42,6 +42,8 @@ import numpy as np
 
 from tbsim.learning.persistence import load_into, save_agent
 from tbsim.learning.policy import epsilon_greedy
+from tbsim.learning.rows import COMPILED as _ROWS_COMPILED
+from tbsim.learning.rows import column_sums, flat_indices, sum_at
 from tbsim.learning.traces import SparseTraces
 
 __all__ = ["LinearAgent", "TRACE_KINDS", "normalise_trace_kind"]
@@ -311,9 +313,12 @@ class LinearAgent:
         and a Python sum over eight floats is cheaper than ``ndarray.sum``.
         """
         A = self.n_actions
-        flat_arr = x * A
-        flat_arr += a
-        flats = flat_arr.tolist()
+        if _ROWS_COMPILED:
+            flats = flat_indices(x, A, a)
+        else:
+            flat_arr = x * A
+            flat_arr += a
+            flats = flat_arr.tolist()
         tr = self._traces
         if self.traces == "accumulating":
             tr.add_many(flats, 1.0)
@@ -323,11 +328,15 @@ class LinearAgent:
             tr.set_many(flats, 1.0)
         if self.trace_capacity is not None and len(tr) > self.trace_capacity:
             self._enforce_capacity()
+        if _ROWS_COMPILED:
+            return sum_at(self._wf, flats)
         return sum(self._wf.take(flat_arr).tolist())
 
     def _values(self, x: np.ndarray) -> list[float]:
         """Q(s, ·) as a list: one row gather and a column sum (``take`` + ``add.reduce`` is a
         third cheaper than fancy indexing + ``ndarray.sum`` at this size, same arithmetic)."""
+        if _ROWS_COMPILED:
+            return column_sums(self._wf, x, self.n_actions)
         return _add_reduce(self._wt.take(x, 0), 0).tolist()
 
     def _q_sa(self, x: np.ndarray, a: int) -> float:

@@ -11,12 +11,17 @@ indices are always distinct. The paper's grid is 8×8×10×10 over 4 variables.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 
 __all__ = ["GridTileCoder", "OFFSET_MODES"]
+
+#: True when this module runs as its compiled extension (``grid.pxd`` types :func:`encode`):
+#: there a typed loop beats numpy's calls on arrays this small; interpreted, numpy is faster.
+COMPILED = not __file__.endswith(".py")
 
 #: How the per-tiling offsets are chosen (spec §3.3).
 OFFSET_MODES = ("random", "stratified", "tiles3")
@@ -106,6 +111,9 @@ class GridTileCoder:
         self._base = np.arange(n, dtype=np.float64) * self.cells
         self._buf = np.empty(full)
         self._flat = np.empty(n)
+        # the same constants per dimension, for :func:`encode` (period 0: a bounded dimension)
+        self._top = np.ascontiguousarray(self.tiles_per_dim.astype(float))
+        self._wrap_period = np.where(self.wrap, self.bins.astype(float), 0.0)
 
     def _make_offsets(self, mode: str, n: int, seed: int | None) -> np.ndarray:
         k = self.widths.size
@@ -123,6 +131,9 @@ class GridTileCoder:
         raise ValueError(f"offsets must be one of {OFFSET_MODES} or an array, got {mode!r}")
 
     def __call__(self, observation: Sequence[float] | np.ndarray) -> np.ndarray:
+        if COMPILED and len(observation) == self.widths.size:
+            return encode(observation, self._shift, self.widths, self._top, self._wrap_period,
+                          self._strides, self._base)
         buf = self._buf
         buf[...] = observation  # one row per tiling
         np.add(buf, self._shift, out=buf)  # s - lo + offset
@@ -182,3 +193,36 @@ class GridTileCoder:
             f"num_tilings={self.num_tilings}, wrap={self.wrap.tolist()}, "
             f"offsets={self.offset_mode!r}, n_features={self.n_features})"
         )
+
+
+def encode(observation: Any, shift: np.ndarray, widths: np.ndarray, top: np.ndarray,
+           period: np.ndarray, strides: np.ndarray, base: np.ndarray) -> np.ndarray:
+    """:meth:`GridTileCoder.__call__` as one loop, for the compiled build: the same double
+    operations in the same order as the numpy path (the coordinates are whole numbers, so their
+    weighted sum is exact in any order), hence the same indices bit for bit."""
+    n = shift.shape[0]
+    k = shift.shape[1]
+    result = np.empty(n, dtype=np.intp)
+    out = result
+    for t in range(n):
+        flat = 0.0
+        for i in range(k):
+            s = observation[i]
+            c = math.floor((s + shift[t, i]) / widths[i])
+            p = period[i]
+            if p == 0.0:  # bounded: clamp to [0, R]
+                if c < 0.0:
+                    c = 0.0
+                elif c > top[i]:
+                    c = top[i]
+            else:  # wrapped: numpy's floating mod (the sign of the divisor)
+                m = math.fmod(c, p)
+                if m != 0.0:
+                    if m < 0.0:
+                        m += p
+                else:
+                    m = 0.0
+                c = m
+            flat += c * strides[i]
+        out[t] = int(flat + base[t])
+    return result

@@ -26,6 +26,10 @@ __all__ = ["SparseTraces"]
 
 _RENORMALISE_BELOW = 1e-100
 
+#: True when this module runs as its compiled extension (``traces.pxd`` types the loops at the
+#: end of this file): typed loops over the buffers then replace numpy's calls on tiny arrays.
+COMPILED = not __file__.endswith(".py")
+
 
 class SparseTraces:
     """A set of (flat index -> trace value) pairs with O(1) marking and O(live) update and decay."""
@@ -65,6 +69,17 @@ class SparseTraces:
     def set_many(self, flats: Iterable[int], value: float) -> None:
         """Replacing traces: ``z[f] = value`` for every ``f``."""
         stored = value / self._scale
+        if COMPILED and type(flats) is list:
+            while self._n + len(flats) > self._idx.size:
+                self._grow()
+            self._n = _set_slots(self._pos, self._idx, self._val, self._n, flats, stored)
+        else:
+            self._set_many(flats, stored)
+        a = abs(stored)
+        if a < self._low:
+            self._low = a
+
+    def _set_many(self, flats: Iterable[int], stored: float) -> None:
         pos, idx, val = self._pos, self._idx, self._val
         n = self._n
         for f in flats:
@@ -81,9 +96,6 @@ class SparseTraces:
             else:
                 val[slot] = stored
         self._n = n
-        a = abs(stored)
-        if a < self._low:
-            self._low = a
 
     def _grow(self) -> None:
         n = self._idx.size
@@ -185,6 +197,9 @@ class SparseTraces:
         """``w += step * z`` over the live traces (``flat_weights`` is the flat weight view)."""
         n = self._n
         if n and step != 0.0:
+            if COMPILED:
+                _add_scaled(flat_weights, self._idx, self._val, n, step * self._scale)
+                return
             idx = self._idx[:n]
             flat_weights[idx] += (step * self._scale) * self._val[:n]
 
@@ -224,6 +239,14 @@ class SparseTraces:
 
     def _drop_stored_below(self, threshold: float) -> int:
         n = self._n
+        if COMPILED:
+            dropped, low = _drop_slots(self._pos, self._idx, self._val, n, threshold, self.signed)
+            if dropped == n:
+                self.clear()
+            else:
+                self._n = n - dropped
+                self._low = low
+            return dropped
         val = self._val[:n]
         mags = np.abs(val) if self.signed else val
         victims = (mags < threshold).nonzero()[0]  # flatnonzero costs 4x more on small arrays
@@ -261,3 +284,55 @@ class SparseTraces:
         self._n = n
         self._scale = float(scale)
         self._low = float(np.abs(stored).min()) if n else float("inf")
+
+
+# -- the compiled build's loops (typed in traces.pxd; same operations as the numpy code above) --
+def _set_slots(pos: dict[int, int], idx: np.ndarray, val: np.ndarray, n: int, flats: list[int],
+               stored: float) -> int:
+    """:meth:`SparseTraces._set_many` over buffers with room for every flat; returns the new n."""
+    for f in flats:
+        slot = pos.get(f)
+        if slot is None:
+            idx[n] = f
+            val[n] = stored
+            pos[f] = n
+            n += 1
+        else:
+            val[slot] = stored
+    return n
+
+
+def _add_scaled(w: np.ndarray, idx: np.ndarray, val: np.ndarray, n: int, c: float) -> None:
+    """``w[idx[:n]] += c * val[:n]`` (the indices are distinct, so element by element)."""
+    for slot in range(n):
+        j = idx[slot]
+        w[j] = w[j] + c * val[slot]
+
+
+def _drop_slots(pos: dict[int, int], idx: np.ndarray, val: np.ndarray, n: int,
+                threshold: float, signed: bool) -> tuple[int, float]:
+    """Swap-remove the slots whose (absolute, if ``signed``) value is below ``threshold``, in
+    descending slot order as :meth:`SparseTraces._remove_slots` does; returns (how many, the
+    smallest magnitude left). When every slot is a victim nothing is changed (the caller clears)."""
+    count = 0
+    low = float("inf")
+    for slot in range(n):
+        a = abs(val[slot]) if signed else val[slot]
+        if a < threshold:
+            count += 1
+        elif a < low:
+            low = a
+    if count == 0 or count == n:
+        return count, low
+    last = n - 1
+    for slot in range(n - 1, -1, -1):
+        a = abs(val[slot]) if signed else val[slot]
+        if a < threshold:
+            del pos[idx[slot]]
+            if slot != last:
+                moved = idx[last]
+                idx[slot] = moved
+                val[slot] = val[last]
+                pos[moved] = slot
+            last -= 1
+    return count, low
