@@ -43,7 +43,7 @@ import numpy as np
 from tbsim.learning.persistence import load_into, save_agent
 from tbsim.learning.policy import epsilon_greedy
 from tbsim.learning.rows import COMPILED as _ROWS_COMPILED
-from tbsim.learning.rows import column_sums, flat_indices, sum_at
+from tbsim.learning.rows import WeightRows
 from tbsim.learning.traces import SparseTraces
 
 __all__ = ["LinearAgent", "TRACE_KINDS", "normalise_trace_kind"]
@@ -141,6 +141,7 @@ class LinearAgent:
         self.initial_weight = float(initial_weight)
         self._wt = np.full((self.n_weights, self.n_actions), self.initial_weight)
         self._wf = self._wt.reshape(-1)  # flat view: index = feature * n_actions + action
+        self._rows = WeightRows(self._wf, self.n_actions)  # the compiled build's reads of _wf
         self.seed(seed)
         self._traces = SparseTraces()
         self._learning = True
@@ -314,7 +315,7 @@ class LinearAgent:
         """
         A = self.n_actions
         if _ROWS_COMPILED:
-            flats = flat_indices(x, A, a)
+            flats = self._rows.flat_indices(x.tolist(), a)
         else:
             flat_arr = x * A
             flat_arr += a
@@ -329,14 +330,14 @@ class LinearAgent:
         if self.trace_capacity is not None and len(tr) > self.trace_capacity:
             self._enforce_capacity()
         if _ROWS_COMPILED:
-            return sum_at(self._wf, flats)
+            return self._rows.sum_at(flats)
         return sum(self._wf.take(flat_arr).tolist())
 
     def _values(self, x: np.ndarray) -> list[float]:
         """Q(s, ·) as a list: one row gather and a column sum (``take`` + ``add.reduce`` is a
         third cheaper than fancy indexing + ``ndarray.sum`` at this size, same arithmetic)."""
         if _ROWS_COMPILED:
-            return column_sums(self._wf, x, self.n_actions)
+            return self._rows.column_sums(x.tolist())
         return _add_reduce(self._wt.take(x, 0), 0).tolist()
 
     def _q_sa(self, x: np.ndarray, a: int) -> float:

@@ -112,8 +112,9 @@ class GridTileCoder:
         self._buf = np.empty(full)
         self._flat = np.empty(n)
         # the same constants per dimension, for :func:`encode` (period 0: a bounded dimension)
-        self._top = np.ascontiguousarray(self.tiles_per_dim.astype(float))
-        self._wrap_period = np.where(self.wrap, self.bins.astype(float), 0.0)
+        self._encoder = GridEncoder(self._shift, self.widths, self.tiles_per_dim.astype(float),
+                                    np.where(self.wrap, self.bins.astype(float), 0.0),
+                                    self._strides, self._base)
 
     def _make_offsets(self, mode: str, n: int, seed: int | None) -> np.ndarray:
         k = self.widths.size
@@ -132,8 +133,7 @@ class GridTileCoder:
 
     def __call__(self, observation: Sequence[float] | np.ndarray) -> np.ndarray:
         if COMPILED and len(observation) == self.widths.size:
-            return encode(observation, self._shift, self.widths, self._top, self._wrap_period,
-                          self._strides, self._base)
+            return self._encoder.encode(observation)
         buf = self._buf
         buf[...] = observation  # one row per tiling
         np.add(buf, self._shift, out=buf)  # s - lo + offset
@@ -195,34 +195,60 @@ class GridTileCoder:
         )
 
 
-def encode(observation: Any, shift: np.ndarray, widths: np.ndarray, top: np.ndarray,
-           period: np.ndarray, strides: np.ndarray, base: np.ndarray) -> np.ndarray:
-    """:meth:`GridTileCoder.__call__` as one loop, for the compiled build: the same double
-    operations in the same order as the numpy path (the coordinates are whole numbers, so their
-    weighted sum is exact in any order), hence the same indices bit for bit."""
-    n = shift.shape[0]
-    k = shift.shape[1]
-    result = np.empty(n, dtype=np.intp)
-    out = result
-    for t in range(n):
-        flat = 0.0
-        for i in range(k):
+
+class GridEncoder:
+    """:meth:`GridTileCoder.__call__` as one loop, for the compiled build (``grid.pxd`` makes it
+    an extension type whose buffers are typed once, here, not on every call). The same double
+    operations as the numpy path: ``floor((s + (offset - low)) / width)``, clamped to [0, R] or
+    wrapped with numpy's floating mod; the coordinates are whole numbers, so their weighted sum
+    (and the tiling's base added to it) is exact in any order: the same indices bit for bit."""
+
+    def __init__(self, shift: np.ndarray, widths: np.ndarray, top: np.ndarray,
+                 period: np.ndarray, strides: np.ndarray, base: np.ndarray) -> None:
+        n = shift.shape[0]
+        self.n = n
+        self.k = shift.shape[1]
+        self.shift = np.ascontiguousarray(shift, dtype=np.float64)
+        # per dimension: width, clamp top R (bounded), wrap period (0: bounded), stride
+        self.dims = np.ascontiguousarray(np.stack([widths, top, period, strides]), dtype=np.float64)
+        self.base = np.ascontiguousarray(base, dtype=np.float64)
+        self.acc = np.zeros(n)
+        self.result = np.zeros(n, dtype=np.intp)
+        self.out = self.result
+
+    def encode(self, observation: Any) -> np.ndarray:
+        """The ``n`` feature indices of ``observation`` (``k`` numbers), a new intp array."""
+        n = self.n
+        shift = self.shift
+        dims = self.dims
+        acc = self.acc
+        for i in range(self.k):
             s = observation[i]
-            c = math.floor((s + shift[t, i]) / widths[i])
-            p = period[i]
-            if p == 0.0:  # bounded: clamp to [0, R]
-                if c < 0.0:
-                    c = 0.0
-                elif c > top[i]:
-                    c = top[i]
-            else:  # wrapped: numpy's floating mod (the sign of the divisor)
-                m = math.fmod(c, p)
-                if m != 0.0:
-                    if m < 0.0:
-                        m += p
+            width = dims[0, i]
+            top = dims[1, i]
+            p = dims[2, i]
+            stride = dims[3, i]
+            for t in range(n):
+                c = math.floor((s + shift[t, i]) / width)
+                if p == 0.0:  # bounded: clamp to [0, R]
+                    if c < 0.0:
+                        c = 0.0
+                    elif c > top:
+                        c = top
+                else:  # wrapped: numpy's floating mod (result has the divisor's sign)
+                    m = math.fmod(c, p)
+                    if m != 0.0:
+                        if m < 0.0:
+                            m += p
+                    else:
+                        m = 0.0
+                    c = m
+                if i == 0:
+                    acc[t] = c * stride
                 else:
-                    m = 0.0
-                c = m
-            flat += c * strides[i]
-        out[t] = int(flat + base[t])
-    return result
+                    acc[t] += c * stride
+        out = self.out
+        base = self.base
+        for t in range(n):
+            out[t] = int(acc[t] + base[t])
+        return self.result.copy()

@@ -1,11 +1,17 @@
-# Static types for the compiled build of rows.py: the agents' reads of the weight rows as loops.
+# Static types for the compiled build of rows.py: WeightRows (an agent's weight-row reads) becomes
+# an extension type holding a typed view of the flat weights, taken once.
 cimport cython
 
-@cython.locals(n=Py_ssize_t, a=Py_ssize_t, t=Py_ssize_t, total=double, out=list)
-cpdef list column_sums(double[:] wf, Py_ssize_t[:] x, Py_ssize_t n_actions)
+cdef class WeightRows:
+    cdef double[:] wf
+    cdef public Py_ssize_t n_actions
 
-@cython.locals(t=Py_ssize_t)
-cpdef list flat_indices(Py_ssize_t[:] x, Py_ssize_t n_actions, Py_ssize_t action)
+    @cython.locals(wf="double[:]", A=Py_ssize_t, a=Py_ssize_t, f=Py_ssize_t, total=double,
+                   out=list)
+    cpdef list column_sums(self, list x)
 
-@cython.locals(total=double, f=Py_ssize_t)
-cpdef double sum_at(double[:] wf, list flats) except? -1.0
+    @cython.locals(A=Py_ssize_t, f=Py_ssize_t)
+    cpdef list flat_indices(self, list x, Py_ssize_t action)
+
+    @cython.locals(wf="double[:]", total=double, f=Py_ssize_t)
+    cpdef double sum_at(self, list flats) except? -1.0

@@ -34,11 +34,12 @@ COMPILED = not __file__.endswith(".py")
 class SparseTraces:
     """A set of (flat index -> trace value) pairs with O(1) marking and O(live) update and decay."""
 
-    __slots__ = ("_idx", "_val", "_pos", "_n", "_scale", "_low", "signed")
+    __slots__ = ("_idx", "_val", "_buffers", "_pos", "_n", "_scale", "_low", "signed")
 
     def __init__(self, capacity: int = 256) -> None:
         self._idx = np.zeros(max(int(capacity), 8), dtype=np.intp)
         self._val = np.zeros(max(int(capacity), 8), dtype=np.float64)
+        self._buffers = TraceBuffers(self._idx, self._val)
         self._pos: dict[int, int] = {}
         self._n = 0
         self._scale = 1.0
@@ -72,7 +73,7 @@ class SparseTraces:
         if COMPILED and type(flats) is list:
             while self._n + len(flats) > self._idx.size:
                 self._grow()
-            self._n = _set_slots(self._pos, self._idx, self._val, self._n, flats, stored)
+            self._n = self._buffers.set_slots(self._pos, self._n, flats, stored)
         else:
             self._set_many(flats, stored)
         a = abs(stored)
@@ -101,6 +102,7 @@ class SparseTraces:
         n = self._idx.size
         self._idx = np.concatenate([self._idx, np.zeros(n, dtype=np.intp)])
         self._val = np.concatenate([self._val, np.zeros(n, dtype=np.float64)])
+        self._buffers = TraceBuffers(self._idx, self._val)
 
     def add_many(self, flats: Iterable[int], value: float) -> None:
         """Accumulating (and dutch) traces: ``z[f] += value`` for every ``f`` (repeats add twice)."""
@@ -198,7 +200,7 @@ class SparseTraces:
         n = self._n
         if n and step != 0.0:
             if COMPILED:
-                _add_scaled(flat_weights, self._idx, self._val, n, step * self._scale)
+                self._buffers.add_scaled(flat_weights, n, step * self._scale)
                 return
             idx = self._idx[:n]
             flat_weights[idx] += (step * self._scale) * self._val[:n]
@@ -240,7 +242,7 @@ class SparseTraces:
     def _drop_stored_below(self, threshold: float) -> int:
         n = self._n
         if COMPILED:
-            dropped, low = _drop_slots(self._pos, self._idx, self._val, n, threshold, self.signed)
+            dropped, low = self._buffers.drop_slots(self._pos, n, threshold, self.signed)
             if dropped == n:
                 self.clear()
             else:
@@ -280,59 +282,80 @@ class SparseTraces:
         self._val = np.zeros(cap, dtype=np.float64)
         self._idx[:n] = idx
         self._val[:n] = stored
+        self._buffers = TraceBuffers(self._idx, self._val)
         self._pos = {f: slot for slot, f in enumerate(idx.tolist())}
         self._n = n
         self._scale = float(scale)
         self._low = float(np.abs(stored).min()) if n else float("inf")
 
 
-# -- the compiled build's loops (typed in traces.pxd; same operations as the numpy code above) --
-def _set_slots(pos: dict[int, int], idx: np.ndarray, val: np.ndarray, n: int, flats: list[int],
-               stored: float) -> int:
-    """:meth:`SparseTraces._set_many` over buffers with room for every flat; returns the new n."""
-    for f in flats:
-        slot = pos.get(f)
-        if slot is None:
-            idx[n] = f
-            val[n] = stored
-            pos[f] = n
-            n += 1
-        else:
-            val[slot] = stored
-    return n
 
+class TraceBuffers:
+    """The store's per-step loops, for the compiled build: ``traces.pxd`` makes this an extension
+    type whose index and value buffers (and the last weight array) are typed once, not on every
+    call. Each loop does the same operations, in the same order, as the numpy code it replaces
+    in :class:`SparseTraces`."""
 
-def _add_scaled(w: np.ndarray, idx: np.ndarray, val: np.ndarray, n: int, c: float) -> None:
-    """``w[idx[:n]] += c * val[:n]`` (the indices are distinct, so element by element)."""
-    for slot in range(n):
-        j = idx[slot]
-        w[j] = w[j] + c * val[slot]
+    def __init__(self, idx: np.ndarray, val: np.ndarray) -> None:
+        self.idx = idx
+        self.val = val
+        self.weights = None
+        self.w = np.zeros(1)
 
+    def set_slots(self, pos: dict[int, int], n: int, flats: list[int], stored: float) -> int:
+        """:meth:`SparseTraces._set_many` with room for every flat; returns the new n."""
+        idx = self.idx
+        val = self.val
+        for f in flats:
+            slot = pos.get(f)
+            if slot is None:
+                idx[n] = f
+                val[n] = stored
+                pos[f] = n
+                n += 1
+            else:
+                val[slot] = stored
+        return n
 
-def _drop_slots(pos: dict[int, int], idx: np.ndarray, val: np.ndarray, n: int,
-                threshold: float, signed: bool) -> tuple[int, float]:
-    """Swap-remove the slots whose (absolute, if ``signed``) value is below ``threshold``, in
-    descending slot order as :meth:`SparseTraces._remove_slots` does; returns (how many, the
-    smallest magnitude left). When every slot is a victim nothing is changed (the caller clears)."""
-    count = 0
-    low = float("inf")
-    for slot in range(n):
-        a = abs(val[slot]) if signed else val[slot]
-        if a < threshold:
-            count += 1
-        elif a < low:
-            low = a
-    if count == 0 or count == n:
+    def add_scaled(self, weights: np.ndarray, n: int, c: float) -> None:
+        """``weights[idx[:n]] += c * val[:n]`` (the indices are distinct: element by element)."""
+        if weights is not self.weights:
+            self.w = weights
+            self.weights = weights
+        w = self.w
+        idx = self.idx
+        val = self.val
+        for slot in range(n):
+            j = idx[slot]
+            w[j] = w[j] + c * val[slot]
+
+    def drop_slots(self, pos: dict[int, int], n: int, threshold: float,
+                   signed: bool) -> tuple[int, float]:
+        """Swap-remove the slots whose (absolute, if ``signed``) value is below ``threshold``, in
+        descending slot order as :meth:`SparseTraces._remove_slots` does; returns (how many,
+        the smallest magnitude left). When every slot is a victim nothing changes (the caller
+        clears)."""
+        idx = self.idx
+        val = self.val
+        count = 0
+        low = float("inf")
+        for slot in range(n):
+            a = abs(val[slot]) if signed else val[slot]
+            if a < threshold:
+                count += 1
+            elif a < low:
+                low = a
+        if count == 0 or count == n:
+            return count, low
+        last = n - 1
+        for slot in range(n - 1, -1, -1):
+            a = abs(val[slot]) if signed else val[slot]
+            if a < threshold:
+                del pos[idx[slot]]
+                if slot != last:
+                    moved = idx[last]
+                    idx[slot] = moved
+                    val[slot] = val[last]
+                    pos[moved] = slot
+                last -= 1
         return count, low
-    last = n - 1
-    for slot in range(n - 1, -1, -1):
-        a = abs(val[slot]) if signed else val[slot]
-        if a < threshold:
-            del pos[idx[slot]]
-            if slot != last:
-                moved = idx[last]
-                idx[slot] = moved
-                val[slot] = val[last]
-                pos[moved] = slot
-            last -= 1
-    return count, low
