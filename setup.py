@@ -53,6 +53,7 @@ CYTHON_MODULES = [
     "tbsim.learning.grid",
     "tbsim.learning.traces",
     "tbsim.learning.rows",
+    "tbsim.controllers.learning.adapters",
 ]
 
 #: Where setup.cfg maps packages from (tbsim.controllers lives in controllers/ in the checkout).

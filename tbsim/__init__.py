@@ -114,6 +114,7 @@ COMPILED_MODULES = (
     "tbsim.learning.grid",
     "tbsim.learning.traces",
     "tbsim.learning.rows",
+    "tbsim.controllers.learning.adapters",
 )
 
 
