@@ -41,7 +41,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from tbsim.learning.persistence import load_into, save_agent
-from tbsim.learning.policy import epsilon_greedy
+from tbsim.learning.policy import epsilon_greedy, uniform_of
 from tbsim.learning.rows import COMPILED as _ROWS_COMPILED
 from tbsim.learning.rows import WeightRows
 from tbsim.learning.traces import SparseTraces
@@ -178,7 +178,7 @@ class LinearAgent:
     def seed(self, seed: int | np.random.SeedSequence | None) -> None:
         """Re-seed the agent's generator (exploration and tie-breaking draws)."""
         self.rng = np.random.default_rng(seed)
-        self._uniform = self.rng.random
+        self._uniform = uniform_of(self.rng)
 
     def set_learning(self, on: bool, *, epsilon: float | None = None) -> None:
         """Turn learning on or off. Off: no updates, no traces, and actions are ε-greedy with

@@ -31,6 +31,7 @@ import numpy as np
 
 from tbsim.learning.errors import LearningFileError
 from tbsim.learning.grid import GridTileCoder
+from tbsim.learning.policy import uniform_of
 from tbsim.learning.tiles3 import Tiles3Coder
 from tbsim.learning.traces import SparseTraces
 
@@ -302,7 +303,7 @@ def _restore(agent: LinearAgent, p: str, meta: dict[str, Any], arrays: dict[str,
     agent.set_learning(learning_on, epsilon=eval_epsilon)
     agent.weights = arrays["weights"]
     agent.rng = np.random.Generator(bitgen)
-    agent._uniform = agent.rng.random
+    agent._uniform = uniform_of(agent.rng)
 
 
 def _build_coder(p: str, coder_meta: dict[str, Any], arrays: dict[str, np.ndarray]) -> Any:

@@ -17,7 +17,29 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 
-__all__ = ["epsilon_greedy", "greedy_actions", "alpha_per_weight", "alpha_total"]
+import numpy as np
+
+__all__ = ["epsilon_greedy", "greedy_actions", "alpha_per_weight", "alpha_total", "uniform_of"]
+
+_TWO_M53 = 1.0 / 9007199254740992.0
+
+
+def uniform_of(rng: np.random.Generator) -> Callable[[], float]:
+    """``rng.random`` as a cheaper callable giving the same doubles and leaving the same state.
+
+    ``Generator.random()`` costs about 1 µs a call, the agents' largest per-step cost; for PCG64
+    (``default_rng``) it is ``(next64 >> 11) * 2**-53``, which ``bit_generator.random_raw()``
+    (one ``next64``) gives for a third of that. Other bit generators keep ``rng.random``.
+    """
+    bitgen = rng.bit_generator
+    if type(bitgen) is not np.random.PCG64:
+        return rng.random
+    raw = bitgen.random_raw
+
+    def uniform() -> float:
+        return (raw() >> 11) * _TWO_M53
+
+    return uniform
 
 
 def greedy_actions(values: Sequence[float]) -> list[int]:
