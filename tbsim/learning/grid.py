@@ -22,6 +22,9 @@ __all__ = ["GridTileCoder", "OFFSET_MODES"]
 #: True when this module runs as its compiled extension (``grid.pxd`` types :func:`encode`):
 #: there a typed loop beats numpy's calls on arrays this small; interpreted, numpy is faster.
 COMPILED = not __file__.endswith(".py")
+#: observations the compiled loop reads element by element (a scalar or a nested list goes the
+#: numpy way, which broadcasts it as before)
+_FLAT_SEQUENCES = (list, tuple, np.ndarray)
 
 #: How the per-tiling offsets are chosen (spec §3.3).
 OFFSET_MODES = ("random", "stratified", "tiles3")
@@ -132,8 +135,13 @@ class GridTileCoder:
         raise ValueError(f"offsets must be one of {OFFSET_MODES} or an array, got {mode!r}")
 
     def __call__(self, observation: Sequence[float] | np.ndarray) -> np.ndarray:
-        if COMPILED and len(observation) == self.widths.size:
-            return self._encoder.encode(observation)
+        if (COMPILED and type(observation) in _FLAT_SEQUENCES
+                and len(observation) == self._encoder.k
+                and (type(observation) is not np.ndarray or observation.ndim == 1)):
+            try:
+                return self._encoder.encode(observation)
+            except TypeError:  # an element that is not a number (a nested list): numpy's way
+                pass
         buf = self._buf
         buf[...] = observation  # one row per tiling
         np.add(buf, self._shift, out=buf)  # s - lo + offset

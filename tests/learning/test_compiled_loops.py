@@ -95,3 +95,10 @@ def test_trace_buffers_add_scaled_and_set_slots() -> None:
     pos: dict[int, int] = {}
     assert tb.set_slots(pos, 0, [5, 9, 5], 0.5) == 2
     assert pos == {5: 0, 9: 1}
+
+
+def test_a_scalar_observation_still_broadcasts() -> None:
+    """A one-variable coder takes a bare number, as numpy's broadcasting always allowed."""
+    coder = GridTileCoder([0.0], [1.0], [4], 3, seed=2)
+    assert coder(0.3).tolist() == coder([0.3]).tolist() == coder(np.array([[0.3]])).tolist()
+    assert coder([[0.3]]).tolist() == coder([0.3]).tolist()
