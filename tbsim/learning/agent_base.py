@@ -41,7 +41,9 @@ from typing import Any, ClassVar
 import numpy as np
 
 from tbsim.learning.persistence import load_into, save_agent
-from tbsim.learning.policy import epsilon_greedy
+from tbsim.learning.policy import epsilon_greedy, uniform_of
+from tbsim.learning.rows import COMPILED as _ROWS_COMPILED
+from tbsim.learning.rows import WeightRows
 from tbsim.learning.traces import SparseTraces
 
 __all__ = ["LinearAgent", "TRACE_KINDS", "normalise_trace_kind"]
@@ -139,6 +141,7 @@ class LinearAgent:
         self.initial_weight = float(initial_weight)
         self._wt = np.full((self.n_weights, self.n_actions), self.initial_weight)
         self._wf = self._wt.reshape(-1)  # flat view: index = feature * n_actions + action
+        self._rows = WeightRows(self._wf, self.n_actions)  # the compiled build's reads of _wf
         self.seed(seed)
         self._traces = SparseTraces()
         self._learning = True
@@ -175,7 +178,7 @@ class LinearAgent:
     def seed(self, seed: int | np.random.SeedSequence | None) -> None:
         """Re-seed the agent's generator (exploration and tie-breaking draws)."""
         self.rng = np.random.default_rng(seed)
-        self._uniform = self.rng.random
+        self._uniform = uniform_of(self.rng)
 
     def set_learning(self, on: bool, *, epsilon: float | None = None) -> None:
         """Turn learning on or off. Off: no updates, no traces, and actions are ε-greedy with
@@ -311,9 +314,12 @@ class LinearAgent:
         and a Python sum over eight floats is cheaper than ``ndarray.sum``.
         """
         A = self.n_actions
-        flat_arr = x * A
-        flat_arr += a
-        flats = flat_arr.tolist()
+        if _ROWS_COMPILED:
+            flats = self._rows.flat_indices(x.tolist(), a)
+        else:
+            flat_arr = x * A
+            flat_arr += a
+            flats = flat_arr.tolist()
         tr = self._traces
         if self.traces == "accumulating":
             tr.add_many(flats, 1.0)
@@ -323,11 +329,15 @@ class LinearAgent:
             tr.set_many(flats, 1.0)
         if self.trace_capacity is not None and len(tr) > self.trace_capacity:
             self._enforce_capacity()
+        if _ROWS_COMPILED:
+            return self._rows.sum_at(flats)
         return sum(self._wf.take(flat_arr).tolist())
 
     def _values(self, x: np.ndarray) -> list[float]:
         """Q(s, ·) as a list: one row gather and a column sum (``take`` + ``add.reduce`` is a
         third cheaper than fancy indexing + ``ndarray.sum`` at this size, same arithmetic)."""
+        if _ROWS_COMPILED:
+            return self._rows.column_sums(x.tolist())
         return _add_reduce(self._wt.take(x, 0), 0).tolist()
 
     def _q_sa(self, x: np.ndarray, a: int) -> float:

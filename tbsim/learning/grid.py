@@ -11,12 +11,20 @@ indices are always distinct. The paper's grid is 8×8×10×10 over 4 variables.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 
 __all__ = ["GridTileCoder", "OFFSET_MODES"]
+
+#: True when this module runs as its compiled extension (``grid.pxd`` types :func:`encode`):
+#: there a typed loop beats numpy's calls on arrays this small; interpreted, numpy is faster.
+COMPILED = not __file__.endswith(".py")
+#: observations the compiled loop reads element by element (a scalar or a nested list goes the
+#: numpy way, which broadcasts it as before)
+_FLAT_SEQUENCES = (list, tuple, np.ndarray)
 
 #: How the per-tiling offsets are chosen (spec §3.3).
 OFFSET_MODES = ("random", "stratified", "tiles3")
@@ -106,6 +114,10 @@ class GridTileCoder:
         self._base = np.arange(n, dtype=np.float64) * self.cells
         self._buf = np.empty(full)
         self._flat = np.empty(n)
+        # the same constants per dimension, for :func:`encode` (period 0: a bounded dimension)
+        self._encoder = GridEncoder(self._shift, self.widths, self.tiles_per_dim.astype(float),
+                                    np.where(self.wrap, self.bins.astype(float), 0.0),
+                                    self._strides, self._base)
 
     def _make_offsets(self, mode: str, n: int, seed: int | None) -> np.ndarray:
         k = self.widths.size
@@ -123,6 +135,13 @@ class GridTileCoder:
         raise ValueError(f"offsets must be one of {OFFSET_MODES} or an array, got {mode!r}")
 
     def __call__(self, observation: Sequence[float] | np.ndarray) -> np.ndarray:
+        if (COMPILED and type(observation) in _FLAT_SEQUENCES
+                and len(observation) == self._encoder.k
+                and (type(observation) is not np.ndarray or observation.ndim == 1)):
+            try:
+                return self._encoder.encode(observation)
+            except TypeError:  # an element that is not a number (a nested list): numpy's way
+                pass
         buf = self._buf
         buf[...] = observation  # one row per tiling
         np.add(buf, self._shift, out=buf)  # s - lo + offset
@@ -182,3 +201,62 @@ class GridTileCoder:
             f"num_tilings={self.num_tilings}, wrap={self.wrap.tolist()}, "
             f"offsets={self.offset_mode!r}, n_features={self.n_features})"
         )
+
+
+
+class GridEncoder:
+    """:meth:`GridTileCoder.__call__` as one loop, for the compiled build (``grid.pxd`` makes it
+    an extension type whose buffers are typed once, here, not on every call). The same double
+    operations as the numpy path: ``floor((s + (offset - low)) / width)``, clamped to [0, R] or
+    wrapped with numpy's floating mod; the coordinates are whole numbers, so their weighted sum
+    (and the tiling's base added to it) is exact in any order: the same indices bit for bit."""
+
+    def __init__(self, shift: np.ndarray, widths: np.ndarray, top: np.ndarray,
+                 period: np.ndarray, strides: np.ndarray, base: np.ndarray) -> None:
+        n = shift.shape[0]
+        self.n = n
+        self.k = shift.shape[1]
+        self.shift = np.ascontiguousarray(shift, dtype=np.float64)
+        # per dimension: width, clamp top R (bounded), wrap period (0: bounded), stride
+        self.dims = np.ascontiguousarray(np.stack([widths, top, period, strides]), dtype=np.float64)
+        self.base = np.ascontiguousarray(base, dtype=np.float64)
+        self.acc = np.zeros(n)
+        self.result = np.zeros(n, dtype=np.intp)
+        self.out = self.result
+
+    def encode(self, observation: Any) -> np.ndarray:
+        """The ``n`` feature indices of ``observation`` (``k`` numbers), a new intp array."""
+        n = self.n
+        shift = self.shift
+        dims = self.dims
+        acc = self.acc
+        for i in range(self.k):
+            s = observation[i]
+            width = dims[0, i]
+            top = dims[1, i]
+            p = dims[2, i]
+            stride = dims[3, i]
+            for t in range(n):
+                c = math.floor((s + shift[t, i]) / width)
+                if p == 0.0:  # bounded: clamp to [0, R]
+                    if c < 0.0:
+                        c = 0.0
+                    elif c > top:
+                        c = top
+                else:  # wrapped: numpy's floating mod (result has the divisor's sign)
+                    m = math.fmod(c, p)
+                    if m != 0.0:
+                        if m < 0.0:
+                            m += p
+                    else:
+                        m = 0.0
+                    c = m
+                if i == 0:
+                    acc[t] = c * stride
+                else:
+                    acc[t] += c * stride
+        out = self.out
+        base = self.base
+        for t in range(n):
+            out[t] = int(acc[t] + base[t])
+        return self.result.copy()
