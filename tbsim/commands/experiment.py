@@ -23,6 +23,16 @@ from tbsim.commands._common import (
 )
 
 
+#: the paper profiles' sizes for --help (a literal, so that the CLI starts without importing the
+#: experiments; tests/paper checks it against tbsim.experiments.paper.PROFILES)
+PROFILE_HELP = {
+    "quick": "250 episodes, 2 runs per Table 1 cell, 5 per curve; about 2 min",
+    "full": "2000 episodes, 20 runs per Table 1 cell and curve, sensitivity study "
+            "4 runs x 1000 episodes; about 30-60 min",
+    "smoke": "12 episodes, 2 runs; seconds (for tests)",
+}
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "experiment", help="reproduce the experiments of Leng & Lim (2011) (tables, plots, report)",
@@ -33,12 +43,14 @@ def register(sub: argparse._SubParsersAction) -> None:
                     "policy online over full games (learning curve). Complete runs found in DIR "
                     "are reused, so an interrupted command can be started again.")
     p.add_argument("suite", choices=("paper", "team", "cooperative"), help="the experiment suite")
-    p.add_argument("--profile", choices=("quick", "full"), default="quick",
-                   help="paper: quick: a few minutes on 2 cores; full: 30 runs x 2000 episodes")
+    p.add_argument("--profile", choices=tuple(PROFILE_HELP), default="quick",
+                   help="paper: how much to run (times on a 2-core machine with --jobs 2): "
+                        + "; ".join(f"{n}: {about}" for n, about in PROFILE_HELP.items()))
     add_out(p, "DIR", "output directory")
     add_jobs(p, "parallel worker processes (default: all cores)")
     p.add_argument("--only", metavar="NAMES",
-                   help="paper: comma-separated experiments, e.g. table1,fig9 (default: all)")
+                   help="paper: comma-separated experiments, e.g. table1,fig9, or a prefix "
+                        "ending in * such as sens_* (default: all)")
     add_seed(p, "seed of run 0 (run r uses seed+r)", default=1)
     p.add_argument("--seeds", type=int, default=10,
                    help="team: games per opponent, variant and side (default 10)")
@@ -51,7 +63,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="cooperative: games to train for (default 40)")
     p.add_argument("--eval-every", type=int, default=0, metavar="N",
                    help="cooperative: also play a greedy evaluation game after every N games")
-    add_set(p, "team, cooperative: an option for the hybrid team (repeatable)")
+    add_set(p, "team, cooperative: an option for the hybrid team; paper: a reading of an open "
+               "choice (alpha_mode=total|per_weight, shooting_alpha_mode=..., "
+               "geometry=near|random|away|far|fast, goalie=tracking|patrol) or a scenario "
+               "option as interception.KEY=V / shooting.KEY=V (repeatable)")
     add_quiet(p)
     add_math(p)
     p.set_defaults(func=experiment)
@@ -74,8 +89,8 @@ def experiment(args: argparse.Namespace) -> int:
     command = "tbsim experiment " + " ".join(sys.argv[2:]) if len(sys.argv) > 2 else \
         f"tbsim experiment paper --profile {args.profile} --out {args.out}"
     res = run_paper(args.out, profile_name=args.profile, jobs=args.jobs, only=only,
-                    seed=args.seed, math=math_of(args),
-                    progress=False if args.quiet else None, command=command)
+                    seed=args.seed, math=math_of(args), progress=not args.quiet,
+                    command=command, sets=parse_sets(args.set))
     if not args.quiet:
         verdicts: dict[str, int] = {}
         for c in res["claims"]:

@@ -16,7 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from tbsim.experiments.paper import PAPER_TABLE1, Config, Experiment, Profile
+from tbsim.experiments.paper import PAPER_TABLE1, TABLE1_ALPHAS, Config, Experiment, Profile, \
+    episodes_of
 from tbsim.experiments.results import format_number, read_rows, run_paths
 from tbsim.experiments.stats import curve_stats, mean_ci, roughness
 
@@ -105,18 +106,19 @@ def summarise(label: str, data: RunData, tail: int) -> SeriesSummary:
 def grid_table(out: str, exp: Experiment, profile: Profile) -> list[dict[str, Any]]:
     """Rows of a Table 1 style grid (one per γ, α cell)."""
     rows = []
-    episodes = profile.episodes_interception
     by_name = dict(exp.series)
     for g in exp.meta["gammas"]:
-        for i, a in enumerate(exp.meta["alphas"]):
+        for a in exp.meta["alphas"]:
             cfg = by_name[f"g{g}_a{a}"]
-            s = summarise(f"g{g}_a{a}", load_config(out, cfg, exp.runs, episodes), profile.tail)
+            episodes = episodes_of(exp, cfg, profile)
+            s = summarise(f"g{g}_a{a}", load_config(out, cfg, exp.runs, episodes),
+                          min(profile.tail, episodes))
             rows.append({
                 "gamma": g, "alpha": a, "runs": s.data.n,
                 "mean_return": s.mean_all[0], "se": s.mean_all[1],
                 "ci95_low": s.mean_all[2], "ci95_high": s.mean_all[3],
                 "mean_return_last": s.mean_tail[0], "se_last": s.mean_tail[1],
-                "mean_steps": s.mean_steps, "paper": PAPER_TABLE1[g][i],
+                "mean_steps": s.mean_steps, "paper": PAPER_TABLE1[g][TABLE1_ALPHAS.index(a)],
             })
     return rows
 
@@ -127,8 +129,9 @@ def curves_table(out: str, exp: Experiment, profile: Profile
     rows: list[dict[str, Any]] = []
     sums: list[SeriesSummary] = []
     for label, cfg in exp.series:
-        data = load_config(out, cfg, exp.runs, profile.episodes(cfg.scenario))
-        sums.append(summarise(label, data, profile.tail))
+        episodes = episodes_of(exp, cfg, profile)
+        data = load_config(out, cfg, exp.runs, episodes)
+        sums.append(summarise(label, data, min(profile.tail, episodes)))
         if data.n == 0:
             continue
         mean, se, n = curve_stats(data.returns, profile.window)

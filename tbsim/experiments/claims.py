@@ -64,7 +64,8 @@ def _get(sums: list[SeriesSummary], prefix: str) -> SeriesSummary:
 
 def curve_claims(name: str, sums: list[SeriesSummary], tail: int) -> list[Claim]:
     """The claims the paper makes about the figure ``name`` (fig6, fig7b, fig9, fig11, ...)."""
-    base = name.split("_")[0]
+    base = "fig6" if name.startswith("sens_shoot") else \
+        ("_".join(name.split("_")[:2]) if name.startswith("ext_") else name.split("_")[0])
     out: list[Claim] = []
     all_ = "mean return over all episodes per run"
     fin = f"mean return over the last {tail} episodes per run"
@@ -96,6 +97,28 @@ def curve_claims(name: str, sums: list[SeriesSummary], tail: int) -> list[Claim]
                                 sarsa.per_run("rough", tail), wat.per_run("rough", tail), True))
         out.append(_directional(name, "Sarsa(λ) is smoother than naive Q(λ)", rough,
                                 sarsa.per_run("rough", tail), naive.per_run("rough", tail), True))
+    elif base == "ext_fig9":
+        sarsa, wat = _get(sums, "Sarsa"), _get(sums, "Watkins")
+        peng, tos = _get(sums, "Peng"), _get(sums, "true online")
+        for s in (peng, tos):
+            out.append(_directional(name, f"{s.label} learns (final vs first {tail} episodes)",
+                                    "per-run mean return, final vs first episodes",
+                                    s.per_run("tail", tail), s.per_run("early", tail)))
+        out.append(_directional(name, "Peng's Q(λ) beats Watkins's Q(λ) (it never cuts traces)",
+                                all_, peng.per_run("all", tail), wat.per_run("all", tail)))
+        out.append(_directional(name, "Peng's Q(λ) beats Sarsa(λ)", all_,
+                                peng.per_run("all", tail), sarsa.per_run("all", tail)))
+        out.append(_directional(name, "true online Sarsa(λ) beats Sarsa(λ)", all_,
+                                tos.per_run("all", tail), sarsa.per_run("all", tail)))
+    elif base == "ext_fig11":
+        none, rep = _get(sums, "Peng's Q(λ) no"), _get(sums, "Peng's Q(λ) rep")
+        acc, tos = _get(sums, "Peng's Q(λ) acc"), _get(sums, "true online")
+        out.append(_directional(name, "replacing traces speed up Peng's Q(λ) over no traces",
+                                all_, rep.per_run("all", tail), none.per_run("all", tail)))
+        out.append(_directional(name, "accumulating traces beat replacing traces (Peng's Q(λ))",
+                                all_, acc.per_run("all", tail), rep.per_run("all", tail)))
+        out.append(_directional(name, "true online Sarsa(λ) beats Peng's Q(λ) replacing", all_,
+                                tos.per_run("all", tail), rep.per_run("all", tail)))
     elif base == "fig11":
         none, rep, acc = _get(sums, "no traces"), _get(sums, "replacing"), _get(sums, "accumulating")
         out.append(_directional(name, "replacing traces speed up convergence over no traces", all_,

@@ -1,6 +1,7 @@
 """PNG figures of the experiments, with matplotlib (the optional extra ``plot``).
 
-Without matplotlib nothing is drawn: :func:`available` says so and the report notes it; the CSV
+The files carry no date and no version (``metadata={"Software": None}``), so the same data
+draw the same bytes. Without matplotlib nothing is drawn: :func:`available` says so and the report notes it; the CSV
 files carry the same data.
 """
 
@@ -9,6 +10,9 @@ from __future__ import annotations
 from typing import Any
 
 __all__ = ["available", "plot_curves", "plot_grid"]
+
+
+_METADATA = {"Software": None}
 
 
 def available() -> bool:
@@ -48,7 +52,7 @@ def plot_curves(path: str, title: str, rows: list[dict[str, Any]], ylabel: str) 
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path)
+    fig.savefig(path, metadata=_METADATA)
     plt.close(fig)
 
 
@@ -75,5 +79,5 @@ def plot_grid(path: str, title: str, rows: list[dict[str, Any]], with_paper: boo
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(path)
+    fig.savefig(path, metadata=_METADATA)
     plt.close(fig)

@@ -1,5 +1,6 @@
-"""A progress bar for learning runs that live in other processes: it counts the rows the runs
-append to their CSV files. It draws only on a terminal and is silent otherwise."""
+"""Progress of learning runs that live in other processes: it counts the rows the runs append to
+their CSV files. On a terminal it draws a bar; otherwise (a log file, a pipe) it writes a line
+with the ETA every ``line_period`` seconds, so a long unattended run still says where it is."""
 
 from __future__ import annotations
 
@@ -17,11 +18,16 @@ class ProgressBar:
     """``[#####.....]  123/1000 episodes  45.6/s  ETA 0:19`` on stderr when it is a terminal."""
 
     def __init__(self, total: int, label: str = "episodes", stream: TextIO | None = None,
-                 enabled: bool | None = None) -> None:
+                 enabled: bool | None = None, lines: bool | None = None,
+                 line_period: float = 30.0) -> None:
         self.total = max(0, int(total))
         self.label = label
         self.stream = stream if stream is not None else sys.stderr
-        self.enabled = self.stream.isatty() if enabled is None else enabled
+        tty = self.stream.isatty()
+        self.enabled = tty if enabled is None else enabled
+        #: one line per ``line_period`` seconds instead of a redrawn bar (default: off a terminal)
+        self.lines = (not tty) if lines is None else lines
+        self.line_period = line_period
         self.start_count: int | None = None
         self.t0 = time.monotonic()
         self.count = 0
@@ -36,25 +42,40 @@ class ProgressBar:
         if not self.enabled:
             return
         now = time.monotonic()
-        if not force and now - self._last_draw < 0.2:
+        period = self.line_period if self.lines else 0.2
+        if not force and (now - self._last_draw < period or
+                          (self.lines and self._drawn < 0 and now - self.t0 < period)):
+            return
+        if self.lines and force and count == self._drawn:
             return
         self._last_draw = now
         self._drawn = count
-        width = 30
         frac = min(1.0, count / self.total) if self.total else 1.0
-        bar = "#" * int(frac * width) + "." * (width - int(frac * width))
         rate = (count - self.start_count) / max(now - self.t0, 1e-9)
         left = (self.total - count) / rate if rate > 0 else float("nan")
-        eta = "--:--" if left != left else f"{int(left) // 60}:{int(left) % 60:02d}"
-        self.stream.write(f"\r[{bar}] {count}/{self.total} {self.label}  {rate:.1f}/s  ETA {eta} ")
+        eta = "--:--" if left != left else _hms(left)
+        if self.lines:
+            self.stream.write(f"progress: {count}/{self.total} {self.label} ({100 * frac:.1f}%), "
+                              f"{rate:.1f}/s, elapsed {_hms(now - self.t0)}, ETA {eta}\n")
+        else:
+            width = 30
+            bar = "#" * int(frac * width) + "." * (width - int(frac * width))
+            self.stream.write(f"\r[{bar}] {count}/{self.total} {self.label}  {rate:.1f}/s  "
+                              f"ETA {eta} ")
         self.stream.flush()
 
     def close(self) -> None:
         if self.enabled:
             if self._drawn != self.count:
                 self.update(self.count, force=True)
-            self.stream.write("\n")
+            if not self.lines:
+                self.stream.write("\n")
             self.stream.flush()
+
+
+def _hms(seconds: float) -> str:
+    s = int(seconds)
+    return f"{s // 3600}:{s // 60 % 60:02d}:{s % 60:02d}" if s >= 3600 else f"{s // 60}:{s % 60:02d}"
 
 
 class CsvRowCounter:

@@ -1,0 +1,59 @@
+"""``tbsim experiment paper`` killed mid-run and started again finishes with the files of an
+uninterrupted run, byte for byte (TIMING.md aside), and shows progress lines on stderr."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from paperkit import tmp_env
+
+ONLY = "table1,fig6,ext_fig11,sens_*"
+
+
+def _command(out: Path, *extra: str) -> list[str]:
+    return [sys.executable, "-m", "tbsim", "experiment", "paper", "--profile", "smoke",
+            "--only", ONLY, "--jobs", "2", "--out", str(out), *extra]
+
+
+def _files(root: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*"))
+            if p.is_file() and p.name != "TIMING.md"}
+
+
+def _complete_runs(root: Path) -> int:
+    return len(list(root.glob("configs/*/runs/run*.json")))
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT])
+def test_killed_experiment_resumes_to_the_uninterrupted_result(tmp_path: Path, sig: int) -> None:
+    whole, cut = tmp_path / "whole", tmp_path / "cut"
+    done = subprocess.run(_command(whole), env=tmp_env(), capture_output=True, text=True,
+                          timeout=600)
+    assert done.returncode == 0, done.stderr
+    assert "progress: " in done.stderr and "ETA" in done.stderr  # lines, not a bar: no terminal
+    n_runs = _complete_runs(whole)
+    proc = subprocess.Popen(_command(cut), env=tmp_env(), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, start_new_session=True)
+    deadline = time.monotonic() + 300
+    while _complete_runs(cut) < 3 and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert proc.poll() is None, "the run finished before it could be interrupted"
+    os.killpg(proc.pid, sig)  # the whole job, as a terminal's Ctrl-C or a kill of the job does
+    proc.wait(timeout=60)
+    assert 0 < _complete_runs(cut) < n_runs
+    again = subprocess.run(_command(cut, "--quiet"), env=tmp_env(), capture_output=True,
+                           text=True, timeout=600)
+    assert again.returncode == 0, again.stderr
+    assert "progress: " not in again.stderr  # --quiet
+    timing = (cut / "TIMING.md").read_text()
+    assert f"{n_runs} runs" in timing
+    a, b = _files(whole), _files(cut)
+    assert sorted(a) == sorted(b)
+    assert [k for k in a if a[k] != b[k]] == []
