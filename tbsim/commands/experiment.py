@@ -26,9 +26,10 @@ from tbsim.commands._common import (
 #: the paper profiles' sizes for --help (a literal, so that the CLI starts without importing the
 #: experiments; tests/paper checks it against tbsim.experiments.paper.PROFILES)
 PROFILE_HELP = {
-    "quick": "250 episodes, 2 runs per Table 1 cell, 5 per curve; about 2 min",
-    "full": "2000 episodes, 20 runs per Table 1 cell and curve, sensitivity study "
-            "4 runs x 1000 episodes; about 30-60 min",
+    "quick": "250 episodes, 2 runs per Table 1 cell, 5 per curve, sensitivity study "
+             "2 runs x 250 episodes; about 3 min",
+    "full": "2000 episodes, 30 runs per Table 1 cell and curve, sensitivity study "
+            "4 runs x 1000 episodes; about 25-40 min",
     "smoke": "12 episodes, 2 runs; seconds (for tests)",
 }
 

@@ -7,7 +7,8 @@ from typing import Any
 
 from tbsim.experiments.analysis import SeriesSummary
 from tbsim.experiments.claims import Claim
-from tbsim.experiments.paper import GEOMETRIES, TABLE1_ALPHAS, Choices, Profile
+from tbsim.experiments.paper import GEOMETRIES, PAPER_CHOICES, TABLE1_ALPHAS, Choices, \
+    Profile
 
 __all__ = ["write_report", "write_timing", "sensitivity_rows"]
 
@@ -133,8 +134,18 @@ def _sensitivity_markdown(grids: dict[str, Any], curves: dict[str, Any],
                          f"{_f(s.mean_all[0])} | {_f(100 * s.success_tail, 1)}% | {_f(rough)} | "
                          + " | ".join(verdicts[:2]) + " |")
         L += [""]
-    L += ["**Defaults of this report** (`--set` to change; e.g. `--set alpha_mode=per_weight "
-          "--set geometry=far --set goalie=patrol`, or a raw option `--set "
+    if choices == PAPER_CHOICES:
+        L += ["Why these defaults (chosen on a 3 runs × 600 episodes run of this study): they "
+              "are the readings under which the paper's qualitative results appear at all. With "
+              "α per weight, interception learns at the paper's α 0.005–0.007; with α total its "
+              "cells stay near the random policy's return unless α ≥ 0.02. The *near* geometry "
+              "shows that learning most clearly; no geometry gives the paper's range of returns. "
+              "Against the tracking goalie the shooter hardly ever scores; against the patrolling "
+              "one it learns, and only with α total does the larger α converge faster, as Fig. 6 "
+              "says. Check these statements against the tables above, which this run produced.",
+              ""]
+    L += ["**Defaults of this report** (`--set` to change; e.g. `--set alpha_mode=total "
+          "--set geometry=far --set goalie=tracking`, or a raw option `--set "
           "interception.launch_speed=0.7`): " + ", ".join(
               f"{k} = {v}" for k, v in choices.describe().items() if v not in ({}, ())) + ".", ""]
     return L

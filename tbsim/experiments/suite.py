@@ -12,6 +12,7 @@ Output directory::
     sens_*.csv, sensitivity.csv        the sensitivity study over the open choices
     *.png                              plots (with matplotlib)
     claims.csv, REPORT.md              the paper's claims, tested
+    extension_claims.csv               the extension's findings
     TIMING.md                          wall time, throughput and the full-profile estimate
 
 Everything but TIMING.md is a function of the runs, so a rerun (or a resumed run) rewrites it byte
@@ -113,6 +114,7 @@ def run_paper(out: str, *, profile_name: str = "quick", jobs: int | None = None,
     n_eps = sum(s.episodes for s in specs)
     can_plot = plots.available()
     claims = []
+    ext_claims = []
     grids: dict[str, Any] = {}
     curves: dict[str, Any] = {}
     for e in exps:
@@ -140,7 +142,9 @@ def run_paper(out: str, *, profile_name: str = "quick", jobs: int | None = None,
             tail = min(profile.tail, e.episodes or profile.tail)
             write_csv(os.path.join(out, f"{e.name}.csv"), rows)
             cl = curve_claims(e.name, sums, tail)
-            if not sens:
+            if e.name.startswith("ext_"):
+                ext_claims += cl
+            elif not sens:
                 claims += cl
             curves[e.name] = {"title": e.title, "summaries": sums, "claims": cl, "meta": e.meta,
                               "tail": tail}
@@ -148,6 +152,8 @@ def run_paper(out: str, *, profile_name: str = "quick", jobs: int | None = None,
                 plots.plot_curves(os.path.join(out, f"{e.name}.png"), e.title, rows,
                                   f"return per episode ({profile.window}-episode moving average)")
     write_csv(os.path.join(out, "claims.csv"), [c.as_row() for c in claims])
+    if ext_claims:
+        write_csv(os.path.join(out, "extension_claims.csv"), [c.as_row() for c in ext_claims])
     sens_rows = sensitivity_rows(grids)
     if sens_rows:
         write_csv(os.path.join(out, "sensitivity.csv"), sens_rows)

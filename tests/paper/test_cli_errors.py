@@ -63,3 +63,7 @@ def test_experiment_errors(capsys, tmp_path) -> None:  # type: ignore[no-untyped
                                                  "--out", str(tmp_path)])
     assert "invalid choice" in _err(capsys, ["experiment", "paper", "--profile", "huge",
                                              "--out", str(tmp_path)])
+    assert "expected one of near" in _err(capsys, ["experiment", "paper", "--set",
+                                                   "geometry=sideways", "--out", str(tmp_path)])
+    assert "interception.KEY" in _err(capsys, ["experiment", "paper", "--set", "speed=1",
+                                               "--out", str(tmp_path)])

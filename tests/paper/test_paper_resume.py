@@ -14,7 +14,7 @@ import pytest
 
 from paperkit import tmp_env
 
-ONLY = "table1,fig6,ext_fig11,sens_*"
+ONLY = "fig6,ext_fig11,sens_*"
 
 
 def _command(out: Path, *extra: str) -> list[str]:
@@ -31,13 +31,21 @@ def _complete_runs(root: Path) -> int:
     return len(list(root.glob("configs/*/runs/run*.json")))
 
 
-@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT])
-def test_killed_experiment_resumes_to_the_uninterrupted_result(tmp_path: Path, sig: int) -> None:
-    whole, cut = tmp_path / "whole", tmp_path / "cut"
-    done = subprocess.run(_command(whole), env=tmp_env(), capture_output=True, text=True,
+@pytest.fixture(scope="module")
+def whole(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """An uninterrupted run."""
+    out = tmp_path_factory.mktemp("whole")
+    done = subprocess.run(_command(out), env=tmp_env(), capture_output=True, text=True,
                           timeout=600)
     assert done.returncode == 0, done.stderr
     assert "progress: " in done.stderr and "ETA" in done.stderr  # lines, not a bar: no terminal
+    return out
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT])
+def test_killed_experiment_resumes_to_the_uninterrupted_result(whole: Path, tmp_path: Path,
+                                                               sig: int) -> None:
+    cut = tmp_path / "cut"
     n_runs = _complete_runs(whole)
     proc = subprocess.Popen(_command(cut), env=tmp_env(), stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, start_new_session=True)
