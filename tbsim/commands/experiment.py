@@ -27,9 +27,9 @@ from tbsim.commands._common import (
 #: experiments; tests/paper checks it against tbsim.experiments.paper.PROFILES)
 PROFILE_HELP = {
     "quick": "250 episodes, 2 runs per Table 1 cell, 5 per curve, sensitivity study "
-             "2 runs x 250 episodes; about 3 min",
+             "2 runs x 250 episodes; about 2-3 min",
     "full": "2000 episodes, 30 runs per Table 1 cell and curve, sensitivity study "
-            "4 runs x 1000 episodes; about 25-40 min",
+            "4 runs x 1000 episodes; at most about 40 min (3.4 M episodes)",
     "smoke": "12 episodes, 2 runs; seconds (for tests)",
 }
 
@@ -38,7 +38,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "experiment", help="reproduce the experiments of Leng & Lim (2011) (tables, plots, report)",
         description="paper: run the learning experiments of Leng & Lim (2011) and write Table 1, "
-                    "Figs 6, 7, 9 and 11 as CSV and PNG files and REPORT.md. team: the hybrid "
+                    "Figs 6, 7, 9 and 11, the same figures for Peng's Q(lambda) and true online "
+                    "Sarsa(lambda), and a sensitivity study over the choices the paper leaves "
+                    "open, as CSV and PNG files and REPORT.md (timings apart, in TIMING.md); "
+                    "progress lines with an ETA go to stderr. team: the hybrid "
                     "team (learned vs scripted skills) against every stock team, both sides, "
                     "league table and REPORT.md. cooperative: the hybrid team learns its role "
                     "policy online over full games (learning curve). Complete runs found in DIR "

@@ -4,8 +4,8 @@
   learning scenario), CSV rows as episodes finish, checkpoints for resuming;
 * :mod:`.parallel` — :func:`run_specs`: many runs through :mod:`tbsim.batch.executors`, with a
   progress bar on a terminal;
-* :mod:`.paper` — Leng & Lim (2011)'s experiments as configurations, the quick and full profiles,
-  the paper's Table 1;
+* :mod:`.paper` — Leng & Lim (2011)'s experiments as configurations, the open choices and their
+  documented defaults, the quick, full and smoke profiles, the paper's Table 1;
 * :mod:`.analysis`, :mod:`.stats`, :mod:`.claims` — tables, learning curves, Welch tests;
 * :mod:`.plots` (matplotlib, optional), :mod:`.report` — PNG figures and ``REPORT.md``;
 * :mod:`.suite` — ``tbsim experiment paper``.

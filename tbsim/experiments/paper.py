@@ -231,14 +231,14 @@ class Profile:
 PROFILES = {
     "quick": Profile("quick", 250, 250, 2, 5, 25, 50, 2, 250,
                      "250 episodes, 2 runs per Table 1 cell, 5 per curve, sensitivity study "
-                     "2 runs x 250 episodes; about 3 min"),
+                     "2 runs x 250 episodes; about 2-3 min"),
     #: sized for <= 1 h on 2 cores at 2 x the compiled build's speed of 2026-12-24, assuming (as
     #: a conservative bound) 700 interception episodes of 78 steps per second per core: 30 x 2000
     #: episodes for 51 configurations and the study's 4 x 1000 for 87 more, 3.4 M episodes,
     #: about 40 min (2000-episode runs measured 39-47 steps per episode, so likely less)
     "full": Profile("full", 2000, 2000, 30, 30, 50, 200, 4, 1000,
                     "2000 episodes, 30 runs per Table 1 cell and curve, sensitivity study "
-                    "4 runs x 1000 episodes; about 25-40 min"),
+                    "4 runs x 1000 episodes; at most about 40 min (3.4 M episodes)"),
     #: for tests: seconds, not minutes
     "smoke": Profile("smoke", 12, 12, 2, 2, 4, 4, 1, 12, "12 episodes, 2 runs; seconds (for tests)",
                      table_gammas=(0.93,), sens_geometries=("near",)),

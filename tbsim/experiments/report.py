@@ -215,6 +215,11 @@ def write_report(path: str, *, profile: Profile, command: str, n_runs: int, n_ep
             L += [f"![{name}]({name}.png)", ""]
         L += _series_markdown(c["summaries"], c["tail"]) + [""]
     L += ["## The paper's claims against our numbers", ""]
+    counts: dict[str, int] = {}
+    for cl in claims:
+        counts[cl.verdict] = counts.get(cl.verdict, 0) + 1
+    if counts:
+        L += ["Verdicts: " + ", ".join(f"{v} {n}" for v, n in sorted(counts.items())) + ".", ""]
     L += _claims_markdown(claims)
     L += ["", "Absolute values are not comparable with the paper's: its episode geometry, decision "
           "rate and averaging are not stated (spec §1.4). Compare trends and where optima lie.", ""]

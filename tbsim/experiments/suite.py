@@ -114,7 +114,7 @@ def run_paper(out: str, *, profile_name: str = "quick", jobs: int | None = None,
     n_eps = sum(s.episodes for s in specs)
     can_plot = plots.available()
     claims = []
-    ext_claims = []
+    ext_claims: list[Any] = []
     grids: dict[str, Any] = {}
     curves: dict[str, Any] = {}
     for e in exps:

@@ -39,6 +39,9 @@ def whole(tmp_path_factory: pytest.TempPathFactory) -> Path:
                           timeout=600)
     assert done.returncode == 0, done.stderr
     assert "progress: " in done.stderr and "ETA" in done.stderr  # lines, not a bar: no terminal
+    report = (out / "REPORT.md").read_text()
+    assert "## Sensitivity study" in report and "## Extension" in report
+    assert (out / "sensitivity.csv").exists() and (out / "extension_claims.csv").exists()
     return out
 
 
