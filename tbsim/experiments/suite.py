@@ -92,9 +92,9 @@ def run_paper(out: str, *, profile_name: str = "quick", jobs: int | None = None,
     if profile_name not in PROFILES:
         raise TbsimError(f"unknown profile {profile_name!r}; choose one of {', '.join(PROFILES)}")
     profile = PROFILES[profile_name]
+    os.makedirs(out, exist_ok=True)
     choices = choices_from_sets(sets or {}, PAPER_CHOICES)
     exps = select(profile, only, choices)
-    os.makedirs(out, exist_ok=True)
     specs = build_specs(out, profile, exps, seed, math)
     write_json(os.path.join(out, "manifest.json"), {
         "suite": "paper", "profile": profile_name, "seed": seed, "math": math,
