@@ -28,6 +28,20 @@ from tbsim.commands._common import (
 from tbsim.errors import TbsimError
 
 
+def add_backend(p: argparse.ArgumentParser, what: str = "games") -> None:
+    """--backend and --address: where the work runs (local processes, or a dask or ray cluster)."""
+    p.add_argument("--backend", choices=("process", "dask", "ray"), default="process",
+                   help=f"where {what} run: local processes (default), a dask or a ray cluster")
+    p.add_argument("--address", metavar="ADDR",
+                   help="dask scheduler (tcp://host:8786) or ray address (auto, ray://host:10001); "
+                        "default: start a local cluster")
+
+
+def check_backend_args(args: argparse.Namespace) -> None:
+    if args.address and args.backend == "process":
+        raise TbsimError("--address needs --backend dask or --backend ray")
+
+
 def add_batch_options(p: argparse.ArgumentParser) -> None:
     """Options both commands take: the scene's (without --seed: --seeds) and the batch's."""
     add_file(p)
@@ -39,11 +53,7 @@ def add_batch_options(p: argparse.ArgumentParser) -> None:
     add_math(p)
     add_strict(p)
     add_jobs(p)
-    p.add_argument("--backend", choices=("process", "dask", "ray"), default="process",
-                   help="where games run: local processes (default), a dask or a ray cluster")
-    p.add_argument("--address", metavar="ADDR",
-                   help="dask scheduler (tcp://host:8786) or ray address (auto, ray://host:10001); "
-                        "default: start a local cluster")
+    add_backend(p, "games")
     p.add_argument("--wall-limit", type=float, metavar="S",
                    help="kill a game that runs longer than S seconds of wall time (recorded as timeout)")
     add_out(p, "RESULTS.csv", "results file, one row per game; rerunning the command resumes it")
@@ -66,8 +76,7 @@ def check_batch_args(args: argparse.Namespace) -> None:
         raise TbsimError(f"--timeout {args.timeout}: must be positive for a batch (games must end)")
     if args.record_seeds is not None and args.record_dir is None:
         raise TbsimError("--record-seeds needs --record-dir")
-    if args.address and args.backend == "process":
-        raise TbsimError("--address needs --backend dask or --backend ray")
+    check_backend_args(args)
 
 
 def seeds_of(args: argparse.Namespace) -> list[int | None]:

@@ -10,6 +10,8 @@ import argparse
 import os
 import sys
 
+from tbsim.commands._batch import add_backend, check_backend_args
+from tbsim.errors import TbsimError
 from tbsim.commands._common import (
     add_jobs,
     add_math,
@@ -52,6 +54,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         + "; ".join(f"{n}: {about}" for n, about in PROFILE_HELP.items()))
     add_out(p, "DIR", "output directory")
     add_jobs(p, "parallel worker processes (default: all cores)")
+    add_backend(p, "paper: the learning runs")
     p.add_argument("--only", metavar="NAMES",
                    help="paper: comma-separated experiments, e.g. table1,fig9, or a prefix "
                         "ending in * such as sens_* (default: all)")
@@ -83,6 +86,9 @@ def _command(args: argparse.Namespace) -> str:
 
 def experiment(args: argparse.Namespace) -> int:
     check_jobs(args)
+    check_backend_args(args)
+    if args.backend != "process" and args.suite != "paper":
+        raise TbsimError(f"--backend {args.backend}: only the paper suite runs on a cluster")
     if args.suite == "team":
         return _team(args)
     if args.suite == "cooperative":
@@ -94,7 +100,8 @@ def experiment(args: argparse.Namespace) -> int:
         f"tbsim experiment paper --profile {args.profile} --out {args.out}"
     res = run_paper(args.out, profile_name=args.profile, jobs=args.jobs, only=only,
                     seed=args.seed, math=math_of(args), progress=not args.quiet,
-                    command=command, sets=parse_sets(args.set))
+                    command=command, sets=parse_sets(args.set),
+                    backend=args.backend, address=args.address)
     if not args.quiet:
         verdicts: dict[str, int] = {}
         for c in res["claims"]:

@@ -16,6 +16,7 @@ import shutil
 import sys
 from typing import Any
 
+from tbsim.commands._batch import add_backend, check_backend_args
 from tbsim.commands._common import (
     add_file,
     add_jobs,
@@ -65,6 +66,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_seed(p, "seed of run 0; run r uses seed+r (default: the scenario's seed)")
     add_out(p, "DIR", "output directory")
     add_jobs(p, "parallel worker processes (default: all cores)")
+    add_backend(p, "the runs")
     add_set(p, "any other controller or scenario option (repeatable)")
     p.add_argument("--checkpoint-every", type=int, default=100, metavar="N",
                    help="save each run's learner every N episodes, for resuming (0: at the end)")
@@ -155,6 +157,7 @@ def learn(args: argparse.Namespace) -> int:
     from tbsim.experiments.results import merge_runs, read_json_object, run_paths, write_json
     from tbsim.experiments.runner import LearningRunSpec
 
+    check_backend_args(args)
     if not os.path.isfile(args.file):
         raise TbsimError(f"{args.file}: no such scenario file")
     if args.runs < 1:
@@ -214,7 +217,8 @@ def learn(args: argparse.Namespace) -> int:
                 args.checkpoint_every, True, columns)
         for r in range(args.runs)
     ]
-    outcomes, failures = run_specs(specs, jobs=args.jobs, progress=None if not args.quiet else False)
+    outcomes, failures = run_specs(specs, jobs=args.jobs, progress=None if not args.quiet else False,
+                                    backend=args.backend, address=args.address)
     for f in failures:
         print(f"run {f.spec.run} (seed {f.spec.seed}) failed: {f.error}", file=sys.stderr)
     done = [s for s in specs if os.path.exists(run_paths(out, s.run)["state"])]

@@ -26,16 +26,20 @@ class RunFailure:
 
 
 def run_specs(specs: Sequence[LearningRunSpec], *, jobs: int | None = None,
-              progress: bool | None = None) -> tuple[list[RunOutcome], list[RunFailure]]:
-    """Execute every run (in worker processes when there are several and ``jobs`` > 1);
-    returns the outcomes in spec order and the failures. ``progress``: None = on a terminal."""
+              progress: bool | None = None, backend: str = "process",
+              address: str | None = None) -> tuple[list[RunOutcome], list[RunFailure]]:
+    """Execute every run (in worker processes when there are several and ``jobs`` > 1, or on a
+    dask or ray cluster: ``backend``, ``address``); returns the outcomes in spec order and the
+    failures. ``progress``: None = on a terminal. Runs write their files themselves, so cluster
+    workers need the output directory on a shared file system (docs/cluster.md)."""
     from tbsim.batch.executors import default_jobs, run_tasks
 
     specs = list(specs)
     if not specs:
         return [], []
     n_jobs = min(jobs or default_jobs(), len(specs))
-    backend = "inline" if n_jobs == 1 else "process"
+    if backend == "process" and n_jobs == 1:
+        backend = "inline"
     total = sum(s.episodes for s in specs)
     bar = ProgressBar(total, enabled=progress)
     files = [run_paths(s.out_dir, s.run)["csv"] for s in specs if s.out_dir]
@@ -45,7 +49,8 @@ def run_specs(specs: Sequence[LearningRunSpec], *, jobs: int | None = None,
     outcomes: dict[int, RunOutcome] = {}
     failures: list[RunFailure] = []
     try:
-        for out in run_tasks(execute_run, specs, jobs=n_jobs, backend=backend):
+        for out in run_tasks(execute_run, specs, jobs=n_jobs, backend=backend,
+                             address=address):
             if out.ok:
                 outcomes[out.index] = out.result
             else:

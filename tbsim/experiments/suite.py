@@ -80,7 +80,8 @@ def build_specs(out: str, profile: Profile, exps: list[Any], seed: int, math: st
 def run_paper(out: str, *, profile_name: str = "quick", jobs: int | None = None,
               only: list[str] | None = None, seed: int = 1, math: str = "exact",
               progress: bool | None = None, command: str = "tbsim experiment paper",
-              sets: dict[str, str] | None = None) -> dict[str, Any]:
+              sets: dict[str, str] | None = None, backend: str = "process",
+              address: str | None = None) -> dict[str, Any]:
     """Run what the profile's experiments need (reusing complete runs), then write the tables,
     curves, plots and REPORT.md; timings go to TIMING.md only, so that a rerun reproduces every
     other file byte for byte."""
@@ -102,7 +103,8 @@ def run_paper(out: str, *, profile_name: str = "quick", jobs: int | None = None,
         "choices": choices.describe(), "sets": dict(sorted((sets or {}).items())),
     })
     t0 = time.perf_counter()
-    outcomes, failures = run_specs(specs, jobs=jobs, progress=progress)
+    outcomes, failures = run_specs(specs, jobs=jobs, progress=progress, backend=backend,
+                                    address=address)
     elapsed = time.perf_counter() - t0
     if failures:
         f = failures[0]

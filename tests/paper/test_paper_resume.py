@@ -68,3 +68,16 @@ def test_killed_experiment_resumes_to_the_uninterrupted_result(whole: Path, tmp_
     a, b = _files(whole), _files(cut)
     assert sorted(a) == sorted(b)
     assert [k for k in a if a[k] != b[k]] == []
+
+
+def test_the_same_command_on_a_dask_cluster_gives_the_same_files(whole: Path,
+                                                                 tmp_path: Path) -> None:
+    """--backend dask (a local cluster) spreads the runs over dask workers: same results."""
+    pytest.importorskip("distributed", reason="dask[distributed] not installed (a test extra)")
+    out = tmp_path / "dask"
+    done = subprocess.run(_command(out, "--backend", "dask", "--quiet"), env=tmp_env(),
+                          capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr
+    a, b = _files(whole), _files(out)
+    assert sorted(a) == sorted(b)
+    assert [k for k in a if a[k] != b[k]] == []
