@@ -3,17 +3,16 @@
 
 from __future__ import annotations
 
-from tbsim.controllers.book.gains import GainsDemo, GainsDemo2
-from tbsim.plugins import hookimpl
+from tbsim.plugins import hookimpl, lazy
 
 BOOK_TEAMS = {
-    "Book.GainsDemo": (GainsDemo, ("GainsDemo",)),
-    "Book.GainsDemo2": (GainsDemo2, ("GainsDemo2",)),
+    "Book.GainsDemo": ("tbsim.controllers.book.gains:GainsDemo", ("GainsDemo",)),
+    "Book.GainsDemo2": ("tbsim.controllers.book.gains:GainsDemo2", ("GainsDemo2",)),
 }
 
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]
     """Register the Book control systems as ``control`` factories."""
-    for name, (cls, aliases) in BOOK_TEAMS.items():
-        register("control", name, cls, aliases=aliases)
+    for name, (target, aliases) in BOOK_TEAMS.items():
+        register("control", name, lazy(target), aliases=aliases)

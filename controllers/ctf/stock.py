@@ -6,19 +6,18 @@ aliases, as the forage teams are (see :mod:`tbsim.controllers.forage.stock`).
 
 from __future__ import annotations
 
-from tbsim.controllers.ctf.capture import CaptureBlue, CaptureRed, HarrassBlue
-from tbsim.plugins import hookimpl
+from tbsim.plugins import hookimpl, lazy
 
-#: registered name → (control-system class, aliases)
+#: registered name → (its control-system class, imported when first used; aliases)
 CTF_TEAMS = {
-    "CTF.capturered": (CaptureRed, ("capturered",)),
-    "CTF.captureblue": (CaptureBlue, ("captureblue",)),
-    "CTF.harrassblue": (HarrassBlue, ("harrassblue",)),
+    "CTF.capturered": ("tbsim.controllers.ctf.capture:CaptureRed", ("capturered",)),
+    "CTF.captureblue": ("tbsim.controllers.ctf.capture:CaptureBlue", ("captureblue",)),
+    "CTF.harrassblue": ("tbsim.controllers.ctf.capture:HarrassBlue", ("harrassblue",)),
 }
 
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]
     """Register the CTF teams as ``control`` factories."""
-    for name, (cls, aliases) in CTF_TEAMS.items():
-        register("control", name, cls, aliases=aliases)
+    for name, (target, aliases) in CTF_TEAMS.items():
+        register("control", name, lazy(target), aliases=aliases)

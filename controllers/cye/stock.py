@@ -8,18 +8,16 @@ directory first, and otherwise falls back to the same-named domain class that fi
 
 from __future__ import annotations
 
-from tbsim.controllers.cye.controlcye import ControlCye
-from tbsim.controllers.cye.gotoball import GoToBall
-from tbsim.plugins import hookimpl
+from tbsim.plugins import hookimpl, lazy
 
 CYE_TEAMS = {
-    "Cye.ControlCye": (ControlCye, ("ControlCye",)),
-    "CyeSoccer.GoToBall": (GoToBall, ()),
+    "Cye.ControlCye": ("tbsim.controllers.cye.controlcye:ControlCye", ("ControlCye",)),
+    "CyeSoccer.GoToBall": ("tbsim.controllers.cye.gotoball:GoToBall", ()),
 }
 
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]
     """Register the Cye control systems as ``control`` factories."""
-    for name, (cls, aliases) in CYE_TEAMS.items():
-        register("control", name, cls, aliases=aliases)
+    for name, (target, aliases) in CYE_TEAMS.items():
+        register("control", name, lazy(target), aliases=aliases)

@@ -11,19 +11,17 @@ the Forage domain's team.
 
 from __future__ import annotations
 
-from tbsim.controllers.forage.aaai97 import ForageAAAI97
-from tbsim.controllers.forage.forage import Forage
-from tbsim.plugins import hookimpl
+from tbsim.plugins import hookimpl, lazy
 
-#: registered name → (control-system class, aliases)
+#: registered name → (its control-system class, imported when first used; aliases)
 FORAGE_TEAMS = {
-    "Forage.forage": (Forage, ("forage",)),
-    "ForageAAAI97.forage": (ForageAAAI97, ()),
+    "Forage.forage": ("tbsim.controllers.forage.forage:Forage", ("forage",)),
+    "ForageAAAI97.forage": ("tbsim.controllers.forage.aaai97:ForageAAAI97", ()),
 }
 
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]
     """Register the forage teams as ``control`` factories."""
-    for name, (cls, aliases) in FORAGE_TEAMS.items():
-        register("control", name, cls, aliases=aliases)
+    for name, (target, aliases) in FORAGE_TEAMS.items():
+        register("control", name, lazy(target), aliases=aliases)

@@ -3,17 +3,16 @@
 
 from __future__ import annotations
 
-from tbsim.controllers.network.dumbnode import DumbNode, DumbNodeGen
-from tbsim.plugins import hookimpl
+from tbsim.plugins import hookimpl, lazy
 
 NETWORK_TEAMS = {
-    "Network.DumbNodeGen": (DumbNodeGen, ("DumbNodeGen",)),
-    "Network.DumbNode": (DumbNode, ("DumbNode",)),
+    "Network.DumbNodeGen": ("tbsim.controllers.network.dumbnode:DumbNodeGen", ("DumbNodeGen",)),
+    "Network.DumbNode": ("tbsim.controllers.network.dumbnode:DumbNode", ("DumbNode",)),
 }
 
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]
     """Register the network nodes as ``control`` factories."""
-    for name, (cls, aliases) in NETWORK_TEAMS.items():
-        register("control", name, cls, aliases=aliases)
+    for name, (target, aliases) in NETWORK_TEAMS.items():
+        register("control", name, lazy(target), aliases=aliases)

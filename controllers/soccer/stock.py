@@ -6,52 +6,32 @@ class path, so they are registered under exactly those names.
 
 from __future__ import annotations
 
-from tbsim.plugins import hookimpl
+from tbsim.plugins import LazyClasses, hookimpl
 
-from tbsim.controllers.soccer.aikhomog import AIKHomoG
-from tbsim.controllers.soccer.basicteam import BasicTeam
-from tbsim.controllers.soccer.brianteam import BrianTeam
-from tbsim.controllers.soccer.brispec import BriSpec
-from tbsim.controllers.soccer.cdteamhetero import CDTeamHetero
-from tbsim.controllers.soccer.commteam import CommTeam
-from tbsim.controllers.soccer.daveheterog import DaveHeteroG
-from tbsim.controllers.soccer.doogheterog import DoogHeteroG
-from tbsim.controllers.soccer.dooghomog import DoogHomoG
-from tbsim.controllers.soccer.dteam import DTeam
-from tbsim.controllers.soccer.femmebotsheterog import FemmeBotsHeteroG
-from tbsim.controllers.soccer.gotoball import GoToBall
-from tbsim.controllers.soccer.junteamheterog import JunTeamHeteroG
-from tbsim.controllers.soccer.kechze import Kechze
-from tbsim.controllers.soccer.loneforwardteamhomog import LoneForwardTeamHomoG
-from tbsim.controllers.soccer.mattihetero import MattiHetero
-from tbsim.controllers.soccer.permhomog import PermHomoG
-from tbsim.controllers.soccer.schemademo import SchemaDemo
-from tbsim.controllers.soccer.schemanewhetero import SchemaNewHetero
-from tbsim.controllers.soccer.sibheterog import SibHeteroG
-
-#: .dsc name → control-system class, in the spec's priority order.
-STOCK_TEAMS = {
-    "GoToBall": GoToBall,
-    "BasicTeam": BasicTeam,
-    "SchemaDemo": SchemaDemo,
-    "AIKHomoG": AIKHomoG,
-    "Kechze": Kechze,
-    "BrianTeam": BrianTeam,
-    "BriSpec": BriSpec,
-    "JunTeamHeteroG": JunTeamHeteroG,
-    "CommTeam": CommTeam,
-    "DTeam": DTeam,
-    "MattiHetero": MattiHetero,
-    "LoneForwardTeamHomoG": LoneForwardTeamHomoG,
-    "DaveHeteroG": DaveHeteroG,
-    "DoogHeteroG": DoogHeteroG,
-    "DoogHomoG": DoogHomoG,
-    "CDTeamHetero": CDTeamHetero,
-    "FemmeBotsHeteroG": FemmeBotsHeteroG,
-    "PermHomoG": PermHomoG,
-    "SchemaNewHetero": SchemaNewHetero,
-    "SibHeteroG": SibHeteroG,
-}
+#: .dsc name → control-system class, in the spec's priority order (each module is imported when
+#: its class is first looked up: registering them imports none, and only PermHomoG needs numpy).
+STOCK_TEAMS = LazyClasses({
+    "GoToBall": "tbsim.controllers.soccer.gotoball:GoToBall",
+    "BasicTeam": "tbsim.controllers.soccer.basicteam:BasicTeam",
+    "SchemaDemo": "tbsim.controllers.soccer.schemademo:SchemaDemo",
+    "AIKHomoG": "tbsim.controllers.soccer.aikhomog:AIKHomoG",
+    "Kechze": "tbsim.controllers.soccer.kechze:Kechze",
+    "BrianTeam": "tbsim.controllers.soccer.brianteam:BrianTeam",
+    "BriSpec": "tbsim.controllers.soccer.brispec:BriSpec",
+    "JunTeamHeteroG": "tbsim.controllers.soccer.junteamheterog:JunTeamHeteroG",
+    "CommTeam": "tbsim.controllers.soccer.commteam:CommTeam",
+    "DTeam": "tbsim.controllers.soccer.dteam:DTeam",
+    "MattiHetero": "tbsim.controllers.soccer.mattihetero:MattiHetero",
+    "LoneForwardTeamHomoG": "tbsim.controllers.soccer.loneforwardteamhomog:LoneForwardTeamHomoG",
+    "DaveHeteroG": "tbsim.controllers.soccer.daveheterog:DaveHeteroG",
+    "DoogHeteroG": "tbsim.controllers.soccer.doogheterog:DoogHeteroG",
+    "DoogHomoG": "tbsim.controllers.soccer.dooghomog:DoogHomoG",
+    "CDTeamHetero": "tbsim.controllers.soccer.cdteamhetero:CDTeamHetero",
+    "FemmeBotsHeteroG": "tbsim.controllers.soccer.femmebotsheterog:FemmeBotsHeteroG",
+    "PermHomoG": "tbsim.controllers.soccer.permhomog:PermHomoG",
+    "SchemaNewHetero": "tbsim.controllers.soccer.schemanewhetero:SchemaNewHetero",
+    "SibHeteroG": "tbsim.controllers.soccer.sibheterog:SibHeteroG",
+})
 
 #: Other names a stock scene uses for a team: TeamBots' own commdemo.dsc names its two teams
 #: with a package the distribution's (package-less) classes do not have. An alias only applies
@@ -65,5 +45,5 @@ STOCK_ALIASES = {
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]
     """Register every stock team as a ``control`` factory."""
-    for name, cls in STOCK_TEAMS.items():
-        register("control", name, cls, aliases=STOCK_ALIASES.get(name, ()))
+    for name in STOCK_TEAMS:
+        register("control", name, STOCK_TEAMS.factory(name), aliases=STOCK_ALIASES.get(name, ()))

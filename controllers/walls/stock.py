@@ -6,11 +6,10 @@ in a ``Walls`` directory, or for an N150 robot (see :mod:`tbsim.kernel.loader`).
 
 from __future__ import annotations
 
-from tbsim.controllers.walls.schemademo import SchemaDemo
-from tbsim.plugins import hookimpl
+from tbsim.plugins import hookimpl, lazy
 
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]
     """Register the Walls SchemaDemo as a ``control`` factory."""
-    register("control", "Walls.SchemaDemo", SchemaDemo)
+    register("control", "Walls.SchemaDemo", lazy("tbsim.controllers.walls.schemademo:SchemaDemo"))

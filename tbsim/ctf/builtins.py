@@ -7,9 +7,11 @@ Registered under the fully qualified Java names with the bare class names as ali
 from __future__ import annotations
 
 from tbsim.ctf.control import ControlSystemCapture
-from tbsim.ctf.robot import CaptureSim
 from tbsim.ctf.score import report_lines
-from tbsim.plugins import hookimpl
+from tbsim.plugins import hookimpl, lazy
+
+#: the robot's Java name (``CaptureSim.java_name``; its module is imported when a scene uses it)
+ROBOT = "EDU.gatech.cc.is.abstractrobot.CaptureSim"
 
 
 class IdleCapture(ControlSystemCapture):
@@ -21,7 +23,7 @@ class IdleCapture(ControlSystemCapture):
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]
-    register("robot", CaptureSim.java_name, CaptureSim, aliases=("CaptureSim",))
+    register("robot", ROBOT, lazy("tbsim.ctf.robot:CaptureSim"), aliases=("CaptureSim",))
     register("control", ControlSystemCapture.java_name, IdleCapture,
              aliases=("ControlSystemCapture",))
 

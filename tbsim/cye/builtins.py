@@ -9,13 +9,11 @@ from __future__ import annotations
 
 from typing import Any
 
-from tbsim.cye.ball import CyeBallNoiseSim, CyeBallSim
-from tbsim.cye.control import IdleCye
-from tbsim.cye.robot import SimpleCyeSim
-from tbsim.plugins import hookimpl
+from tbsim.plugins import hookimpl, lazy
 
-ROBOTS = (SimpleCyeSim,)
-OBJECTS = (CyeBallSim, CyeBallNoiseSim)
+#: Java name → the class (``module:Class``, imported when a scene first uses it)
+ROBOTS = {"EDU.cmu.cs.coral.abstractrobot.SimpleCyeSim": "tbsim.cye.robot:SimpleCyeSim"}
+OBJECTS = {"CyeBallSim": "tbsim.cye.ball:CyeBallSim", "CyeBallNoiseSim": "tbsim.cye.ball:CyeBallNoiseSim"}
 CONTROL_BASE = "EDU.cmu.cs.coral.abstractrobot.ControlSystemCye"
 
 
@@ -25,11 +23,11 @@ def _short(name: str) -> str:
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]
-    for cls in ROBOTS:
-        register("robot", cls.java_name, cls, aliases=(_short(cls.java_name),))
-    for cls in OBJECTS:
-        register("object", cls.java_name, cls)
-    register("control", CONTROL_BASE, IdleCye, aliases=(_short(CONTROL_BASE),))
+    for name, target in ROBOTS.items():
+        register("robot", name, lazy(target), aliases=(_short(name),))
+    for name, target in OBJECTS.items():
+        register("object", name, lazy(target))
+    register("control", CONTROL_BASE, lazy("tbsim.cye.control:IdleCye"), aliases=(_short(CONTROL_BASE),))
 
 
 @hookimpl

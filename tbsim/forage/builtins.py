@@ -9,48 +9,37 @@ a third-party plugin registers its classes.
 from __future__ import annotations
 
 from tbsim.forage.control import ControlSystemMFN150, ControlSystemSN150
-from tbsim.forage.robot import MultiForageN150Sim, SimpleN150Sim
-from tbsim.objects.attractor import (
-    AttractorFlagSim,
-    AttractorHurtPersonSim,
-    AttractorPermSim,
-    AttractorPersonSim,
-    AttractorSim,
-)
-from tbsim.objects.bin import BinSim
-from tbsim.objects.landmark import ColorTransitionSim, LandmarkSim
-from tbsim.objects.linear import LinearObstacleSim, LineSim
-from tbsim.objects.polygon import PolygonObstacleSim
-from tbsim.objects.squiggle import SquiggleBallSim
-from tbsim.objects.terrain import (
-    HighwaySim,
-    ImpassableTerrainSim,
-    RoadSim,
-    SlowTerrainSim,
-    TerrainSim,
-)
-from tbsim.plugins import hookimpl
+from tbsim.plugins import hookimpl, lazy
 
-OBJECTS = (
-    AttractorSim,
-    AttractorPermSim,
-    AttractorFlagSim,
-    AttractorPersonSim,
-    AttractorHurtPersonSim,
-    BinSim,
-    SquiggleBallSim,
-    PolygonObstacleSim,
-    LinearObstacleSim,
-    LineSim,
-    TerrainSim,
-    RoadSim,
-    HighwaySim,
-    SlowTerrainSim,
-    ImpassableTerrainSim,
-    LandmarkSim,
-    ColorTransitionSim,
-)
-ROBOTS = (SimpleN150Sim, MultiForageN150Sim)
+_SIM = "EDU.gatech.cc.is.simulation."
+_CORAL = "EDU.cmu.cs.coral.simulation."
+_ROBOT = "EDU.gatech.cc.is.abstractrobot."
+
+#: Java name → the class (``module:Class``, imported when a scene first uses it; each class's
+#: ``java_name`` is its registered name, as tests/plugins checks).
+OBJECTS = {
+    _SIM + "AttractorSim": "tbsim.objects.attractor:AttractorSim",
+    _SIM + "AttractorPermSim": "tbsim.objects.attractor:AttractorPermSim",
+    _SIM + "AttractorFlagSim": "tbsim.objects.attractor:AttractorFlagSim",
+    _CORAL + "AttractorPersonSim": "tbsim.objects.attractor:AttractorPersonSim",
+    _CORAL + "AttractorHurtPersonSim": "tbsim.objects.attractor:AttractorHurtPersonSim",
+    _SIM + "BinSim": "tbsim.objects.bin:BinSim",
+    _SIM + "SquiggleBallSim": "tbsim.objects.squiggle:SquiggleBallSim",
+    _CORAL + "PolygonObstacleSim": "tbsim.objects.polygon:PolygonObstacleSim",
+    _CORAL + "LinearObstacleSim": "tbsim.objects.linear:LinearObstacleSim",
+    _CORAL + "LineSim": "tbsim.objects.linear:LineSim",
+    _CORAL + "TerrainSim": "tbsim.objects.terrain:TerrainSim",
+    _CORAL + "RoadSim": "tbsim.objects.terrain:RoadSim",
+    _CORAL + "HighwaySim": "tbsim.objects.terrain:HighwaySim",
+    _CORAL + "SlowTerrainSim": "tbsim.objects.terrain:SlowTerrainSim",
+    _CORAL + "ImpassableTerrainSim": "tbsim.objects.terrain:ImpassableTerrainSim",
+    _CORAL + "LandmarkSim": "tbsim.objects.landmark:LandmarkSim",
+    _CORAL + "ColorTransitionSim": "tbsim.objects.landmark:ColorTransitionSim",
+}
+ROBOTS = {
+    _ROBOT + "SimpleN150Sim": "tbsim.forage.robot:SimpleN150Sim",
+    _ROBOT + "MultiForageN150Sim": "tbsim.forage.robot:MultiForageN150Sim",
+}
 
 
 class IdleMFN150(ControlSystemMFN150):
@@ -73,10 +62,9 @@ def _short(name: str) -> str:
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]
-    for cls in OBJECTS:
-        register("object", cls.java_name, cls, aliases=(_short(cls.java_name),))
-    for cls in ROBOTS:
-        register("robot", cls.java_name, cls, aliases=(_short(cls.java_name),))
+    for kind, table in (("object", OBJECTS), ("robot", ROBOTS)):
+        for name, target in table.items():
+            register(kind, name, lazy(target), aliases=(_short(name),))
     for name, cls in (
         ("EDU.gatech.cc.is.abstractrobot.ControlSystemMFN150", IdleMFN150),
         ("EDU.gatech.cc.is.abstractrobot.ControlSystemSN150", IdleSN150),

@@ -6,8 +6,10 @@ from __future__ import annotations
 from typing import Any
 
 from tbsim.network.control import ControlSystemNetNode
-from tbsim.network.robot import NetNodeSim
-from tbsim.plugins import hookimpl
+from tbsim.plugins import hookimpl, lazy
+
+#: the robot's Java name (``NetNodeSim.java_name``; its module is imported when a scene uses it)
+ROBOT = "EDU.cmu.cs.coral.abstractrobot.NetNodeSim"
 
 
 class IdleNetNode(ControlSystemNetNode):
@@ -19,7 +21,7 @@ class IdleNetNode(ControlSystemNetNode):
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]
-    register("robot", NetNodeSim.java_name, NetNodeSim, aliases=("NetNodeSim",))
+    register("robot", ROBOT, lazy("tbsim.network.robot:NetNodeSim"), aliases=("NetNodeSim",))
     register("control", ControlSystemNetNode.java_name, IdleNetNode,
              aliases=("ControlSystemNetNode",))
 

@@ -18,7 +18,8 @@ from __future__ import annotations
 
 import importlib
 import os
-from collections.abc import Iterable, Sequence
+import sys
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 
 import pluggy
 
@@ -54,12 +55,14 @@ __all__ = [
     "AUTOLOAD_ENV",
     "BUILTIN_PLUGINS",
     "ENTRY_POINT_GROUP",
+    "LazyClasses",
     "Registration",
     "Registry",
     "build_registry",
     "hookimpl",
     "lazy",
     "make_plugin_manager",
+    "may_have_entry_points",
 ]
 
 
@@ -91,6 +94,32 @@ class lazy:  # noqa: N801 - used like a function in register() calls
         return f"lazy({self.target!r})"
 
 
+class LazyClasses(Mapping[str, type]):
+    """A name → class table whose classes are imported on first look-up (``"module:Class"``).
+
+    A plugin keeps its table of stock classes with it (``STOCK_TEAMS["BasicTeam"]`` is the class)
+    and registers :meth:`factory` of each name, so that importing the plugin imports none of them.
+    """
+
+    __slots__ = ("_factories",)
+
+    def __init__(self, targets: Mapping[str, str]) -> None:
+        self._factories = {name: lazy(target) for name, target in targets.items()}
+
+    def __getitem__(self, name: str) -> type:
+        return self._factories[name].resolve()
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._factories)
+
+    def __len__(self) -> int:
+        return len(self._factories)
+
+    def factory(self, name: str) -> lazy:
+        """The lazy factory to register for ``name`` (one per name: aliases share it)."""
+        return self._factories[name]
+
+
 def make_plugin_manager(
     extra_plugins: Iterable[object] = (), autoload: bool | None = None
 ) -> pluggy.PluginManager:
@@ -107,11 +136,48 @@ def make_plugin_manager(
         pm.register(module, name=name)
     if autoload is None:
         autoload = os.environ.get(AUTOLOAD_ENV, "") in ("", "0")
-    if autoload:
+    if autoload and may_have_entry_points(ENTRY_POINT_GROUP):
         pm.load_setuptools_entrypoints(ENTRY_POINT_GROUP)
     for plugin in extra_plugins:
         pm.register(plugin)
     return pm
+
+
+def may_have_entry_points(group: str) -> bool:
+    """False only when no installed distribution can declare an entry point in ``group``.
+
+    ``importlib.metadata`` costs ~40 ms to import, more than the rest of the registry, and most
+    runs have no third-party plugin. This reads the same places it would (``*.dist-info`` and
+    ``*.egg-info`` directories, and ``.egg`` directories' ``EGG-INFO``, on ``sys.path``) and only
+    says "none" when every ``entry_points.txt`` there lacks the group's name. A path entry it cannot
+    list as a directory (a zip file) or a metadata finder other than the standard one sends the
+    caller to the full scan.
+    """
+    from importlib.machinery import PathFinder
+
+    for finder in sys.meta_path:
+        if finder is not PathFinder and hasattr(finder, "find_distributions"):
+            return True
+    for entry in sys.path:
+        root = str(entry) or "."
+        try:
+            children = os.listdir(root)
+        except NotADirectoryError:
+            return True  # a zip on the path: let importlib.metadata read it
+        except OSError:
+            continue
+        egg = root.lower().endswith(".egg")
+        for child in children:
+            low = child.lower()
+            if low.endswith((".dist-info", ".egg-info")) or (egg and low == "egg-info"):
+                try:
+                    with open(os.path.join(root, child, "entry_points.txt"), encoding="utf-8",
+                              errors="replace") as fh:
+                        if group in fh.read():
+                            return True
+                except OSError:
+                    continue
+    return False
 
 
 def _origin(pm: pluggy.PluginManager, plugin: object) -> str:

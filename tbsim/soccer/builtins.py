@@ -11,22 +11,25 @@ from typing import Any
 
 from tbsim.errors import TbsimError
 from tbsim.kernel.control import ControlSystem
-from tbsim.objects.obstacle import ObstacleInvisibleSim, ObstacleSim
-from tbsim.plugins import hookimpl
-from tbsim.soccer.ball import BALL_VISION_CLASS, GolfBallNoiseSim, GolfBallSim
-from tbsim.soccer.field import SocFieldSmallSim
-from tbsim.soccer.robot import SocSmallSim
+from tbsim.plugins import hookimpl, lazy
 
-OBJECTS = (SocFieldSmallSim, ObstacleSim, ObstacleInvisibleSim, GolfBallSim, GolfBallNoiseSim)
-ROBOTS = (SocSmallSim,)
+#: Java name → the class (``module:Class``, imported when a scene first uses it; each class's
+#: ``java_name`` is its registered name, as tests/plugins checks).
+OBJECTS = {
+    "EDU.gatech.cc.is.simulation.SocFieldSmallSim": "tbsim.soccer.field:SocFieldSmallSim",
+    "EDU.gatech.cc.is.simulation.ObstacleSim": "tbsim.objects.obstacle:ObstacleSim",
+    "EDU.gatech.cc.is.simulation.ObstacleInvisibleSim": "tbsim.objects.obstacle:ObstacleInvisibleSim",
+    "EDU.gatech.cc.is.simulation.GolfBallSim": "tbsim.soccer.ball:GolfBallSim",
+    "EDU.gatech.cc.is.simulation.GolfBallNoiseSim": "tbsim.soccer.ball:GolfBallNoiseSim",
+}
+ROBOTS = {"EDU.gatech.cc.is.abstractrobot.SocSmallSim": "tbsim.soccer.robot:SocSmallSim"}
 
 
 @hookimpl
 def tbsim_register(register):  # type: ignore[no-untyped-def]
-    for cls in OBJECTS:
-        register("object", cls.java_name, cls, aliases=(cls.java_name.rsplit(".", 1)[-1],))
-    for cls in ROBOTS:
-        register("robot", cls.java_name, cls, aliases=(cls.java_name.rsplit(".", 1)[-1],))
+    for kind, table in (("object", OBJECTS), ("robot", ROBOTS)):
+        for name, target in table.items():
+            register(kind, name, lazy(target), aliases=(name.rsplit(".", 1)[-1],))
     # TeamBots' own base class: a legal control class in a .dsc that drives nothing (idle robots).
     register(
         "control",
@@ -47,6 +50,9 @@ class IdleControlSystem(ControlSystem):
 def tbsim_world_built(world, scene):  # type: ignore[no-untyped-def]
     """The ball is the first object of vision class 3, as SocSmallSim finds it; SocSmall robots
     cannot play without one (TeamBots would crash on its first sensor read)."""
+    from tbsim.soccer.ball import BALL_VISION_CLASS, GolfBallSim
+    from tbsim.soccer.robot import SocSmallSim
+
     world.ball = next((o for o in world.objects if o.vision_class == BALL_VISION_CLASS), None)
     players = [r for r in world.robots if getattr(r, "robot_kind", None) == SocSmallSim.robot_kind]
     if not players:
