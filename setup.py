@@ -24,7 +24,16 @@ IEEE_FLAGS_MSVC = ["/O2", "/fp:precise"]
 
 
 class IeeeBuildExt(build_ext):
-    """build_ext with the IEEE flags of the compiler in use, and failures that only warn."""
+    """build_ext with the IEEE flags of the compiler in use, and failures that only warn; it also
+    writes lark's tables for the .dsc grammar (see :func:`write_parser_tables`)."""
+
+    def run(self) -> None:
+        super().run()
+        if self.inplace:  # pip install -e: beside the sources, like the extensions
+            package = self.get_finalized_command("build_py").get_package_dir("tbsim.dsc")
+        else:
+            package = os.path.join(self.build_lib, "tbsim", "dsc")
+        write_parser_tables(package, self.warn)
 
     def build_extension(self, ext: Extension) -> None:
         flags = IEEE_FLAGS_MSVC if self.compiler.compiler_type == "msvc" else IEEE_FLAGS_UNIX
@@ -33,6 +42,22 @@ class IeeeBuildExt(build_ext):
             super().build_extension(ext)
         except Exception as exc:  # noqa: BLE001 - any failure: install the pure-Python twin instead
             self.warn(f"tbsim: building {ext.name} failed ({exc}); installing pure Python for it")
+
+
+def write_parser_tables(package_dir: str, warn) -> None:  # type: ignore[no-untyped-def]
+    """Serialise the .dsc parser (lark's tables for tbsim/dsc/dsc.lark) into ``package_dir``, so
+    that a run loads it (~8 ms) instead of building it (~50 ms); without it tbsim builds it."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "_tbsim_dsc_grammar", os.path.join(os.path.dirname(os.path.abspath(__file__)), "tbsim", "dsc", "grammar.py"))
+    try:
+        grammar = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(grammar)
+        os.makedirs(package_dir, exist_ok=True)
+        grammar.save_parser(os.path.join(package_dir, grammar.SERIALISED_NAME))
+    except Exception as exc:  # noqa: BLE001 - e.g. lark missing at build time: built at run time
+        warn(f"tbsim: writing the .dsc parser tables failed ({exc}); tbsim builds them per run")
 
 
 #: The modules Cython compiles (tbsim.COMPILED_MODULES lists the same; a test compares the two).

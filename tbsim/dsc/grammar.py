@@ -1,4 +1,4 @@
-"""The lark grammar shipped in this package (``dsc.lark``), built once per process.
+"""The lark grammar shipped in this package (``dsc.lark``), and its parser, made once per process.
 
 One grammar serves both passes: the statement parser uses its rules, and pass 1 scans with a
 regular expression assembled from the same terminal definitions, so the character classes of
@@ -8,10 +8,13 @@ the language are written down in exactly one place.
 from __future__ import annotations
 
 import os
+import pickle
 import re
+import sys
 from functools import lru_cache
-from importlib import resources
+from typing import Any
 
+import lark
 from lark import Lark
 
 GRAMMAR_NAME = "dsc.lark"
@@ -58,48 +61,67 @@ PASS1_TERMINALS = (
 )
 
 
+#: How pass 2 parses: LALR, contextual lexer (a keyword in a class-name slot is a word).
+PARSER_OPTIONS: dict[str, Any] = {
+    "parser": "lalr",
+    "lexer": "contextual",
+    "start": ["start", "preprocessor_tokens"],
+    "maybe_placeholders": False,
+}
+
+#: lark's tables for dsc.lark, written beside it by ``pip install`` (setup.py's build_ext calls
+#: :func:`save_parser`); never written at run time, and never committed (.gitignore).
+SERIALISED_NAME = "dsc_parser.pickle"
+
+
 def grammar_text() -> str:
-    return resources.files(__package__).joinpath(GRAMMAR_NAME).read_text(encoding="utf-8")
+    with open(os.path.join(os.path.dirname(__file__), GRAMMAR_NAME), encoding="utf-8") as fh:
+        return fh.read()
 
 
-def _cache_file() -> str | bool:
-    """A private per-user file for lark's parser cache (building the tables costs ~50 ms a run).
+def _key(grammar: str) -> tuple[Any, ...]:
+    """What the serialised tables were built from: a stale file (an edited grammar, another lark
+    or Python) is ignored rather than trusted."""
+    return (lark.__version__, sys.version_info[:2], repr(sorted(PARSER_OPTIONS.items())), grammar)
 
-    Lark's cache is a pickle checked against a hash of the grammar and options; it is kept in the
-    user's own cache directory (mode 0700), never in a shared temporary directory. Set
-    ``TBSIM_NO_PARSER_CACHE=1`` to build the parser afresh every time.
-    """
-    if os.environ.get("TBSIM_NO_PARSER_CACHE"):
-        return False
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    directory = os.path.join(base, "tbsim")
+
+def _build() -> Lark:
+    return Lark(grammar_text(), **PARSER_OPTIONS)
+
+
+def save_parser(path: str) -> None:
+    """Build the parser from dsc.lark and write its tables to ``path`` (install time only)."""
+    parser = _build()
+    with open(path, "wb") as fh:
+        pickle.dump(_key(grammar_text()), fh, protocol=pickle.HIGHEST_PROTOCOL)
+        parser.save(fh)
+
+
+def load_serialised(path: str) -> Lark | None:
+    """The parser from tables :func:`save_parser` wrote, or None if absent or not for this grammar,
+    lark and Python."""
     try:
-        os.makedirs(directory, mode=0o700, exist_ok=True)
-        if not os.access(directory, os.W_OK) or os.stat(directory).st_uid != os.getuid():
-            return False
-    except OSError:
-        return False
-    import lark
+        with open(path, "rb") as fh:
+            if pickle.load(fh) != _key(grammar_text()):
+                return None
+            return Lark.load(fh)
+    except Exception:  # noqa: BLE001 - a damaged file is not trusted: the caller builds afresh
+        return None
 
-    return os.path.join(directory, f"dsc-parser-lark{lark.__version__}.cache")
+
+def serialised_path() -> str:
+    return os.path.join(os.path.dirname(__file__), SERIALISED_NAME)
 
 
 @lru_cache(maxsize=1)
 def statement_parser() -> Lark:
-    """The pass-2 parser: LALR, contextual lexer (a keyword in a class-name slot is a word)."""
-    options = dict(
-        parser="lalr",
-        lexer="contextual",
-        start=["start", "preprocessor_tokens"],
-        maybe_placeholders=False,
-    )
-    cache = _cache_file()
-    if cache:
-        try:
-            return Lark(grammar_text(), cache=cache, **options)
-        except OSError:
-            pass
-    return Lark(grammar_text(), **options)
+    """The pass-2 parser: from the tables written at install time (building them costs ~50 ms a
+    run), else built from dsc.lark. ``TBSIM_NO_PARSER_CACHE=1`` always builds it from dsc.lark."""
+    if not os.environ.get("TBSIM_NO_PARSER_CACHE"):
+        parser = load_serialised(serialised_path())
+        if parser is not None:
+            return parser
+    return _build()
 
 
 @lru_cache(maxsize=1)

@@ -87,7 +87,8 @@ def test_a_registered_team_is_the_class_its_module_defines():
 def test_a_wheel_holds_only_tbsim(tmp_path):
     src = tmp_path / "src"
     for name in ("tbsim", "controllers", "descriptions"):
-        shutil.copytree(ROOT / name, src / name, ignore=shutil.ignore_patterns("__pycache__", "*.so", "*.pyd"))
+        shutil.copytree(ROOT / name, src / name,
+                        ignore=shutil.ignore_patterns("__pycache__", "*.so", "*.pyd", "dsc_parser.pickle"))
     for name in ("setup.cfg", "pyproject.toml", "README.md", "LICENSE",
                  "COPYRIGHT_TeamBots.txt", "setup.py"):
         if (ROOT / name).exists():
@@ -101,6 +102,7 @@ def test_a_wheel_holds_only_tbsim(tmp_path):
     assert tops == {"tbsim", next(t for t in tops if t.endswith(".dist-info"))}
     assert "tbsim/controllers/soccer/basicteam.py" in names
     assert "tbsim/descriptions/robocup.dsc" in names
+    assert "tbsim/dsc/dsc_parser.pickle" in names  # lark's tables, written by the build
     cc = (sysconfig.get_config_var("CC") or "").split()
     if cc and shutil.which(cc[0]) and os.path.isfile(os.path.join(sysconfig.get_paths()["include"], "Python.h")):
         # built at install time, from C sources that the wheel does not carry
