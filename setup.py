@@ -6,6 +6,8 @@ them (Cython's augmenting declarations). The extensions only speed tbsim up: eac
 twin that gives the same bits. So a failed extension build (no C compiler, no Python headers, no
 Cython) is a warning, and the package installs pure Python for it. The C flags keep IEEE double arithmetic exact (no FMA contraction, no excess precision,
 no fast-math), which the Java-exact games depend on; the C source refuses to compile without them.
+build_ext also writes lark's tables for the .dsc grammar (``tbsim/dsc/dsc_parser.pickle``), which a
+run loads instead of building them; they are optional in the same way.
 """
 
 from __future__ import annotations
@@ -29,11 +31,9 @@ class IeeeBuildExt(build_ext):
 
     def run(self) -> None:
         super().run()
-        if self.inplace:  # pip install -e: beside the sources, like the extensions
-            package = self.get_finalized_command("build_py").get_package_dir("tbsim.dsc")
-        else:
-            package = os.path.join(self.build_lib, "tbsim", "dsc")
-        write_parser_tables(package, self.warn)
+        # pip install -e: beside the sources (tbsim.dsc is not remapped), like the extensions
+        root = os.path.dirname(os.path.abspath(__file__)) if self.inplace else self.build_lib
+        write_parser_tables(os.path.join(root, "tbsim", "dsc"), self.warn)
 
     def build_extension(self, ext: Extension) -> None:
         flags = IEEE_FLAGS_MSVC if self.compiler.compiler_type == "msvc" else IEEE_FLAGS_UNIX

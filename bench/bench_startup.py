@@ -14,7 +14,8 @@ machine has it):
   (robots whose control system does nothing, 12,001 steps), beside Java's ratios from
   ``../shared/bench/README.md`` (idle 0.94; Java's start-up alone ≈ 0.32 s ≈ 0.53 of a 0.6 s yardstick).
 
-Prints medians over the rounds, and whether numpy was imported; asserts nothing.
+Prints medians over the rounds (for whole processes also the ratio of CPU seconds, which a loaded
+machine disturbs less than wall time), and whether numpy was imported; asserts nothing.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ import argparse
 import json
 import os
 import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -62,12 +64,16 @@ print(json.dumps({"import": t1 - t0, "parse": t2 - t1, "registry": t3 - t2, "gam
 '''
 
 
-def wall(cmd: list[str], env: dict[str, str]) -> float:
+def timed(cmd: list[str], env: dict[str, str]) -> tuple[float, float]:
+    """Wall seconds and CPU seconds (user + system) of one process."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     out = subprocess.run(cmd, capture_output=True, env=env, check=False)
+    seconds = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if out.returncode:
         sys.exit(f"failed: {' '.join(cmd)}\n{out.stderr.decode()[-400:]}")
-    return time.perf_counter() - t
+    return seconds, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def main() -> None:
@@ -89,34 +95,41 @@ def main() -> None:
     phases_cmd = [sys.executable, "-c", PHASES, str(stock)]
     subprocess.run(phases_cmd, capture_output=True, env=env, check=False)  # write the bytecode
     figures: dict[str, list[float]] = {}
+    cpu: dict[str, list[float]] = {}
     numpy = False
+    whole = {
+        "python -c pass": [sys.executable, "-c", "pass"],
+        "tbsim run robocup.dsc --timeout 50": [a.tbsim, "run", str(stock), "--quiet", "--timeout", "50"],
+        "tbsim run idle.dsc (12,001 steps)": [a.tbsim, "run", str(tmp / "idle.dsc"), "--quiet",
+                                              "--path", str(tmp)],
+    }
     for _ in range(a.repeat):
-        y = wall([sys.executable, a.yardstick], env)
+        y, ycpu = timed([sys.executable, a.yardstick], env)
         figures.setdefault("yardstick (s)", []).append(y)
+        cpu.setdefault("yardstick (s)", []).append(ycpu)
         out = subprocess.run(phases_cmd, capture_output=True, text=True, env=env, check=True)
         phases = json.loads(out.stdout.splitlines()[-1])
         found = phases.pop("numpy")
         numpy = numpy or found
         for name, seconds in phases.items():
             figures.setdefault(name, []).append(seconds / y)
-        figures.setdefault("python -c pass", []).append(wall([sys.executable, "-c", "pass"], env) / y)
-        figures.setdefault("tbsim run robocup.dsc --timeout 50", []).append(
-            wall([a.tbsim, "run", str(stock), "--quiet", "--timeout", "50"], env) / y)
-        figures.setdefault("tbsim run idle.dsc (12,001 steps)", []).append(
-            wall([a.tbsim, "run", str(tmp / "idle.dsc"), "--quiet", "--path", str(tmp)], env) / y)
+        for name, cmd in whole.items():
+            seconds, cpu_seconds = timed(cmd, env)
+            figures.setdefault(name, []).append(seconds / y)
+            cpu.setdefault(name, []).append(cpu_seconds / ycpu)
     shown = subprocess.run([a.tbsim, "--version"], capture_output=True, text=True, env=env).stdout
     print(f"== {shown.splitlines()[0] if shown else a.tbsim}; median of {a.repeat} rounds;"
           f" load average {os.getloadavg()[0]:.2f}")
     ystick = statistics.median(figures.pop("yardstick (s)"))
-    print(f"yardstick: {ystick:.3f} s")
+    print(f"yardstick: {ystick:.3f} s wall, {statistics.median(cpu.pop('yardstick (s)')):.3f} s CPU")
     print("in one process (ratio to the yardstick):")
     for name in ("import", "parse", "registry", "game 50 ms"):
         print(f"  {name:12s} {statistics.median(figures.pop(name)):.3f}")
-    print("whole processes (ratio to the yardstick):")
+    print("whole processes (ratio to the yardstick: wall, and CPU seconds to CPU seconds):")
     for name, ratios in figures.items():
         r = statistics.median(ratios)
         java = f"  = {r / JAVA_IDLE:.2f}x Java" if "idle" in name else ""
-        print(f"  {name:36s} {r:.3f}{java}")
+        print(f"  {name:36s} {r:.3f}{java}   CPU {statistics.median(cpu[name]):.3f}")
     print(f"numpy imported by the soccer start-up: {numpy}")
 
 

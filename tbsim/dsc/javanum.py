@@ -11,7 +11,6 @@ why :func:`stock_value` goes through :func:`java_double_text`; values of 10^7 an
 from __future__ import annotations
 
 import math
-from decimal import Decimal
 from functools import lru_cache
 from typing import NamedTuple
 
@@ -63,6 +62,8 @@ def java_double_text(value: float) -> str:
     if 1e-3 <= magnitude < 1e7:
         return repr(value)  # Python's repr is plain, shortest and has a '.digit' in this range
     sign = "-" if value < 0 else ""
+    from decimal import Decimal  # only for magnitudes outside 10^-3..10^7: not paid at start-up
+
     _, digit_tuple, exponent = Decimal(repr(magnitude)).as_tuple()
     digits = "".join(map(str, digit_tuple))
     point_exponent = len(digits) + int(exponent) - 1

@@ -25,7 +25,6 @@ of ``choices`` when given).
 
 from __future__ import annotations
 
-import difflib
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -150,6 +149,8 @@ def _range_problem(option: Option, x: float, what: str) -> str | None:
 
 def did_you_mean(key: str, known: Iterable[str]) -> list[str]:
     """The known keys closest to a misspelt one (at most three, closest first)."""
+    import difflib  # only for a misspelt key: not paid at start-up
+
     pool = sorted(set(known))
     close = difflib.get_close_matches(key, pool, n=3, cutoff=0.6)
     low = key.lower()

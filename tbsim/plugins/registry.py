@@ -8,7 +8,6 @@ be loaded: nothing in a data file can import arbitrary code.
 
 from __future__ import annotations
 
-import difflib
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
@@ -89,6 +88,8 @@ class Registry:
                 f"{other[0] if other[0] != 'control' else 'control system'}, not a {what}"
             )
         else:
+            import difflib  # only for an unknown name: not paid at start-up
+
             pool = self._by_kind[kind]
             bare = name.rsplit(".", 1)[-1]
             close = difflib.get_close_matches(name, pool, n=3, cutoff=0.5)
