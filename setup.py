@@ -15,6 +15,7 @@ from __future__ import annotations
 import os
 import shutil
 import sys
+from collections.abc import Callable
 
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
@@ -44,8 +45,8 @@ class IeeeBuildExt(build_ext):
             self.warn(f"tbsim: building {ext.name} failed ({exc}); installing pure Python for it")
 
 
-def write_parser_tables(package_dir: str, warn) -> None:  # type: ignore[no-untyped-def]
-    """Serialise the .dsc parser (lark's tables for tbsim/dsc/dsc.lark) into ``package_dir``, so
+def write_parser_tables(folder: str, warn: Callable[[str], None]) -> None:
+    """Serialise the .dsc parser (lark's tables for tbsim/dsc/dsc.lark) into ``folder``, so
     that a run loads it (~8 ms) instead of building it (~50 ms); without it tbsim builds it."""
     import importlib.util
 
@@ -54,8 +55,8 @@ def write_parser_tables(package_dir: str, warn) -> None:  # type: ignore[no-unty
     try:
         grammar = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(grammar)
-        os.makedirs(package_dir, exist_ok=True)
-        grammar.save_parser(os.path.join(package_dir, grammar.SERIALISED_NAME))
+        os.makedirs(folder, exist_ok=True)
+        grammar.save_parser(os.path.join(folder, grammar.SERIALISED_NAME))
     except Exception as exc:  # noqa: BLE001 - e.g. lark missing at build time: built at run time
         warn(f"tbsim: writing the .dsc parser tables failed ({exc}); tbsim builds them per run")
 

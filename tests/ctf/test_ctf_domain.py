@@ -26,15 +26,20 @@ def _kernel(text: str) -> Kernel:
     return Kernel(dsc.parse_text(text, "scenes/ctf.dsc"), math="exact")
 
 
+def _class(factory):
+    """The class a registered factory makes (built-ins register lazy factories)."""
+    return factory.resolve() if hasattr(factory, "resolve") else factory
+
+
 def test_java_names_and_bare_aliases_are_registered():
     reg = build_registry()
-    assert reg.lookup("robot", CAPTURE) is CaptureSim
-    assert reg.lookup("robot", "CaptureSim") is CaptureSim
+    assert _class(reg.lookup("robot", CAPTURE)) is CaptureSim
+    assert _class(reg.lookup("robot", "CaptureSim")) is CaptureSim
     for name, cls in (("capturered", CaptureRed), ("captureblue", CaptureBlue),
                       ("harrassblue", HarrassBlue)):
-        assert reg.lookup("control", name) is cls
-        assert reg.lookup("control", "CTF." + name) is cls
-    assert reg.lookup("control", "ControlSystemCapture") is not None
+        assert _class(reg.lookup("control", name)) is cls
+        assert _class(reg.lookup("control", "CTF." + name)) is cls
+    assert _class(reg.lookup("control", "ControlSystemCapture")) is not None
 
 
 def test_vision_reaches_30_m_within_the_turret_s_field_of_view():

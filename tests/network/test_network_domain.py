@@ -13,13 +13,18 @@ from tbsim.plugins import build_registry
 DATA = Path(__file__).parent / "data"
 
 
+def _class(factory):
+    """The class a registered factory makes (built-ins register lazy factories)."""
+    return factory.resolve() if hasattr(factory, "resolve") else factory
+
+
 def test_java_names_and_bare_aliases_are_registered():
     reg = build_registry()
-    assert reg.lookup("robot", "EDU.cmu.cs.coral.abstractrobot.NetNodeSim") is NetNodeSim
-    assert reg.lookup("robot", "NetNodeSim") is NetNodeSim
-    assert reg.lookup("control", "DumbNodeGen") is DumbNodeGen
-    assert reg.lookup("control", "Network.DumbNode") is DumbNode
-    assert reg.lookup("control", "ControlSystemNetNode") is not None
+    assert _class(reg.lookup("robot", "EDU.cmu.cs.coral.abstractrobot.NetNodeSim")) is NetNodeSim
+    assert _class(reg.lookup("robot", "NetNodeSim")) is NetNodeSim
+    assert _class(reg.lookup("control", "DumbNodeGen")) is DumbNodeGen
+    assert _class(reg.lookup("control", "Network.DumbNode")) is DumbNode
+    assert _class(reg.lookup("control", "ControlSystemNetNode")) is not None
 
 
 def test_a_node_is_a_motionless_non_obstacle_that_senses_nothing():
