@@ -68,10 +68,14 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """The ``tbsim`` program; ``argv`` None means the process's own command line (the console
+    script, ``python -m tbsim``), so the command owns the process (``args.owns_process``)."""
+    owns_process = argv is None
     argv = list(sys.argv[1:] if argv is None else argv)
     first = next((a for a in argv if not a.startswith("-")), None)
     parser = build_parser(first if first in COMMANDS else None)
     args = parser.parse_args(argv)
+    args.owns_process = owns_process
     if not getattr(args, "func", None):
         parser.print_help()
         return 2

@@ -77,6 +77,8 @@ def _run(args: argparse.Namespace) -> int:
         hooks = kernel.pm.hook
     else:
         kernel = make_kernel(args)
+        if getattr(args, "owns_process", False):
+            _freeze_startup()
         result = _run_headless(args, kernel)
         hooks = kernel.pm.hook
     if args.json:
@@ -85,6 +87,17 @@ def _run(args: argparse.Namespace) -> int:
         for line in summary_lines(result, hooks):
             print(line)
     return 0
+
+
+def _freeze_startup() -> None:
+    """Move everything built so far (modules, classes, the world) out of the cycle collector's
+    generations: it lives until the process ends, and the collector's passes over it during the
+    game and its full pass at exit cost an idle game ~15 % of its CPU. Only in a process tbsim
+    owns (never for a Python caller of :func:`tbsim.cli.main`); what the run creates afterwards is
+    collected as before, and no result depends on it."""
+    import gc
+
+    gc.freeze()
 
 
 def _run_headless(args: argparse.Namespace, kernel: Any) -> Any:
