@@ -54,8 +54,19 @@ def test_entry_point_prescan_finds_a_declared_group_and_no_absent_one(tmp_path, 
     dist = tmp_path / "myplugin-1.0.dist-info"
     dist.mkdir()
     (dist / "entry_points.txt").write_text("[tbsim.plugins]\nmine = myplugin.plugin\n")
+    from importlib.machinery import PathFinder
+
+    standard = [f for f in sys.meta_path if f is PathFinder or not hasattr(f, "find_distributions")]
+    monkeypatch.setattr(sys, "meta_path", standard)  # other tests may have added finders
     monkeypatch.setattr(sys, "path", [str(tmp_path)])
     assert may_have_entry_points("tbsim.plugins")
     assert not may_have_entry_points("no.such.group")
     monkeypatch.setattr(sys, "path", [str(tmp_path / "missing")])
     assert not may_have_entry_points("tbsim.plugins")
+
+    class MetadataFinder:  # a finder with its own distributions: only the full scan sees them
+        def find_distributions(self, context=None):
+            return iter(())
+
+    monkeypatch.setattr(sys, "meta_path", [*standard, MetadataFinder()])
+    assert may_have_entry_points("no.such.group")
