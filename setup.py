@@ -6,6 +6,8 @@ them (Cython's augmenting declarations). The extensions only speed tbsim up: eac
 twin that gives the same bits. So a failed extension build (no C compiler, no Python headers, no
 Cython) is a warning, and the package installs pure Python for it. The C flags keep IEEE double arithmetic exact (no FMA contraction, no excess precision,
 no fast-math), which the Java-exact games depend on; the C source refuses to compile without them.
+build_ext also writes lark's tables for the .dsc grammar (``tbsim/dsc/dsc_parser.pickle``), which a
+run loads instead of building them; they are optional in the same way.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ from __future__ import annotations
 import os
 import shutil
 import sys
+from collections.abc import Callable
 
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
@@ -24,7 +27,14 @@ IEEE_FLAGS_MSVC = ["/O2", "/fp:precise"]
 
 
 class IeeeBuildExt(build_ext):
-    """build_ext with the IEEE flags of the compiler in use, and failures that only warn."""
+    """build_ext with the IEEE flags of the compiler in use, and failures that only warn; it also
+    writes lark's tables for the .dsc grammar (see :func:`write_parser_tables`)."""
+
+    def run(self) -> None:
+        super().run()
+        # pip install -e: beside the sources (tbsim.dsc is not remapped), like the extensions
+        root = os.path.dirname(os.path.abspath(__file__)) if self.inplace else self.build_lib
+        write_parser_tables(os.path.join(root, "tbsim", "dsc"), self.warn)
 
     def build_extension(self, ext: Extension) -> None:
         flags = IEEE_FLAGS_MSVC if self.compiler.compiler_type == "msvc" else IEEE_FLAGS_UNIX
@@ -33,6 +43,22 @@ class IeeeBuildExt(build_ext):
             super().build_extension(ext)
         except Exception as exc:  # noqa: BLE001 - any failure: install the pure-Python twin instead
             self.warn(f"tbsim: building {ext.name} failed ({exc}); installing pure Python for it")
+
+
+def write_parser_tables(folder: str, warn: Callable[[str], None]) -> None:
+    """Serialise the .dsc parser (lark's tables for tbsim/dsc/dsc.lark) into ``folder``, so
+    that a run loads it (~8 ms) instead of building it (~50 ms); without it tbsim builds it."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "_tbsim_dsc_grammar", os.path.join(os.path.dirname(os.path.abspath(__file__)), "tbsim", "dsc", "grammar.py"))
+    try:
+        grammar = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(grammar)
+        os.makedirs(folder, exist_ok=True)
+        grammar.save_parser(os.path.join(folder, grammar.SERIALISED_NAME))
+    except Exception as exc:  # noqa: BLE001 - e.g. lark missing at build time: built at run time
+        warn(f"tbsim: writing the .dsc parser tables failed ({exc}); tbsim builds them per run")
 
 
 #: The modules Cython compiles (tbsim.COMPILED_MODULES lists the same; a test compares the two).
