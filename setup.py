@@ -83,7 +83,7 @@ EXTENSIONS = [
     Extension(
         "tbsim.jmath._cfdlibm",
         sources=["tbsim/jmath/_cfdlibm.c"],
-        depends=["tbsim/jmath/_cfdlibm_trig.c", "tbsim/jmath/_cfdlibm_inverse.c"],
+        depends=["tbsim/jmath/_cfdlibm_trig.c", "tbsim/jmath/_cfdlibm_inverse.c", "tbsim/jmath/_jm_api.h"],
         libraries=[] if sys.platform == "win32" else ["m"],
         optional=True,
     ),
@@ -98,7 +98,8 @@ def cython_extensions() -> list[Extension]:
     except ImportError:
         print("tbsim: Cython is not installed; the per-step path installs as pure Python", file=sys.stderr)
         return []
-    modules = [Extension(name, [source_of(name)], optional=True) for name in CYTHON_MODULES]
+    modules = [Extension(name, [source_of(name)], include_dirs=["."], depends=["tbsim/jmath/_jm_api.h"],
+                         optional=True) for name in CYTHON_MODULES]
     try:
         return cythonize(
             modules,

@@ -1,6 +1,7 @@
 # Static types for the compiled build of combinators.py: each combinator an extension type with
 # its parameters as C fields and its update's arithmetic in C doubles. Children stay Python
 # objects (any node, compiled or not).
+cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_jm_api.h)
 cimport cython
 cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2

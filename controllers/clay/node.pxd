@@ -1,5 +1,6 @@
 # Static types for the compiled build of node.py: Clay's node bases as extension types, so that
 # the cache test and the rebuilt vector of every evaluation run in C. Python nodes subclass them.
+cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_jm_api.h)
 cimport cython
 cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2

@@ -1,5 +1,6 @@
 # Static types for the compiled build of soccer.py: the two nodes that compute (the sweet spot and
 # the behind-the-ball test) as extension types; the pass-through sensor nodes stay Python classes.
+cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_jm_api.h)
 cimport cython
 cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2

@@ -1,5 +1,6 @@
 # Static types for the compiled build of aik_obstacles.py: the obstacle intervals as an extension
 # type and the list arithmetic in C doubles (the public constants stay Python names).
+cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_jm_api.h)
 cimport cython
 cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2

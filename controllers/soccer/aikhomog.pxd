@@ -1,5 +1,6 @@
 # Static types for the compiled build of aikhomog.py: the team's arithmetic (centre vectors, the
 # handler test, the potential field, the kick position) in C doubles. The team class stays Python.
+cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_jm_api.h)
 cimport cython
 cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2

@@ -1,5 +1,6 @@
 # Static types for the compiled build of basicteam.py: the role arithmetic in C doubles (the team
 # class stays Python).
+cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_jm_api.h)
 cimport cython
 cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2

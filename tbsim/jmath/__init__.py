@@ -43,6 +43,21 @@ def use(mode: str) -> None:
     else:
         raise ValueError(f"unknown math mode {mode!r}; choose one of {', '.join(MODES)}")
     _mode = mode
+    _set_compiled_exact(mode == "exact")
+
+
+def _set_compiled_exact(exact: bool) -> None:
+    """Tell compiled modules (``cjm.pxd``) whether their trig calls may run the C fdlibm directly:
+    only in the exact mode, and only when that self-tested extension is the fdlibm in use."""
+    try:
+        from tbsim.jmath import _cfdlibm
+    except ImportError:
+        return
+    if exact:
+        from tbsim.jmath import fdlibm
+
+        exact = fdlibm.IMPLEMENTATION == "compiled"
+    _cfdlibm._set_exact(exact)
 
 
 def mode() -> str:

@@ -25,6 +25,9 @@
 #include <stdint.h>
 #include <string.h>
 
+#define TBSIM_JM_PROVIDER
+#include "_jm_api.h"
+
 #if defined(__FAST_MATH__)
 #error "fdlibm needs IEEE semantics: compile without -ffast-math"
 #endif
@@ -96,7 +99,22 @@ static PyObject *py_atan2(PyObject *module, PyObject *const *args, Py_ssize_t na
     return PyFloat_FromDouble(fd_atan2(y, x));
 }
 
+/* The table compiled modules call through (_jm_api.h); jmath.use sets `exact`. */
+static tbsim_jm_api jm_api = {0, fd_sin, fd_cos, fd_atan2, fd_acos};
+
+static PyObject *py_set_exact(PyObject *module, PyObject *arg)
+{
+    int on = PyObject_IsTrue(arg);
+    (void)module;
+    if (on < 0)
+        return NULL;
+    jm_api.exact = on;
+    Py_RETURN_NONE;
+}
+
 static PyMethodDef methods[] = {
+    {"_set_exact", py_set_exact, METH_O,
+     "_set_exact($module, on, /)\n--\n\nCompiled modules' trig calls run this C fdlibm (on) or call tbsim.jmath (off)."},
     {"sin", py_sin, METH_O, doc_sin},
     {"cos", py_cos, METH_O, doc_cos},
     {"tan", py_tan, METH_O, doc_tan},
@@ -113,4 +131,16 @@ static struct PyModuleDef module_def = {
     -1, methods, NULL, NULL, NULL, NULL,
 };
 
-PyMODINIT_FUNC PyInit__cfdlibm(void) { return PyModule_Create(&module_def); }
+PyMODINIT_FUNC PyInit__cfdlibm(void)
+{
+    PyObject *m = PyModule_Create(&module_def), *capsule;
+    if (m == NULL)
+        return NULL;
+    capsule = PyCapsule_New(&jm_api, TBSIM_JM_CAPSULE, NULL);
+    if (capsule == NULL || PyModule_AddObject(m, "_C_API", capsule) < 0) {
+        Py_XDECREF(capsule);
+        Py_DECREF(m);
+        return NULL;
+    }
+    return m;
+}

@@ -1,5 +1,6 @@
 # Static types for the compiled build of ball.py: GolfBallCore (the ball's state, referee and
 # dynamics) becomes an extension type; GolfBallSim stays a Python class adding the mixin.
+cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_jm_api.h)
 cimport cython
 cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2

@@ -1,5 +1,6 @@
 # Static types for the compiled build of sensors.py: the sensor state of a SocSmallSim as C fields
 # of an extension type, and the hot sensors as C-callable methods with typed locals.
+cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_jm_api.h)
 cimport cython
 cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2
