@@ -49,6 +49,12 @@ CYTHON_MODULES = [
     "tbsim.controllers.soccer.aik_obstacles",
     "tbsim.controllers.soccer.aikhomog",
     "tbsim.controllers.soccer.basicteam",
+    # the game's per-step helpers and SchemaDemo (issue 14, per-step path)
+    "tbsim.geometry.units",
+    "tbsim.objects.robot",
+    "tbsim.controllers.soccer.jsemantics",
+    "tbsim.controllers.soccer.schemademo",
+    "tbsim.kernel.kernel",
 ]
 
 #: Where setup.cfg maps packages from (tbsim.controllers lives in controllers/ in the checkout).

@@ -1,0 +1,10 @@
+# Static types for the compiled build of jsemantics.py (Cython augmenting declarations): Java's
+# arithmetic rules on C doubles, called by the stock teams every step. java_max/java_min stay generic
+# (they return their argument, whatever its type, as the interpreted build does).
+cimport tbsim.jmath.cjm as jm  # jm.cos/acos as C calls (tbsim/jmath/_jm_api.h)
+
+cpdef double ieee_div(double a, double b) except? -1.0
+cpdef double acos(double x) except? -1.0
+cpdef double cos(double x) except? -1.0
+cpdef long java_int(double x) except? -1
+cpdef long rad_to_deg_int(double a) except? -1
