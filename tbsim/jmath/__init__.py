@@ -13,6 +13,7 @@ world; one process runs one mode at a time.
 from __future__ import annotations
 
 import math as _math
+import sys
 
 MODES = ("fast", "exact")
 
@@ -48,16 +49,13 @@ def use(mode: str) -> None:
 
 def _set_compiled_exact(exact: bool) -> None:
     """Tell compiled modules (``cjm.pxd``) whether their trig calls may run the C fdlibm directly:
-    only in the exact mode, and only when that self-tested extension is the fdlibm in use."""
-    try:
-        from tbsim.jmath import _cfdlibm
-    except ImportError:
+    only in the exact mode, and only when that self-tested extension is the fdlibm in use. The flag
+    lives in ``_cfdlibm``, so it can only be on once that is imported; nothing is imported here."""
+    cfdlibm = sys.modules.get("tbsim.jmath._cfdlibm")
+    if cfdlibm is None:
         return
-    if exact:
-        from tbsim.jmath import fdlibm
-
-        exact = fdlibm.IMPLEMENTATION == "compiled"
-    _cfdlibm._set_exact(exact)
+    fdlibm = sys.modules.get("tbsim.jmath.fdlibm")
+    cfdlibm._set_exact(exact and fdlibm is not None and fdlibm.IMPLEMENTATION == "compiled")
 
 
 def mode() -> str:
