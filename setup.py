@@ -80,6 +80,12 @@ CYTHON_MODULES = [
     "tbsim.learning.traces",
     "tbsim.learning.rows",
     "tbsim.controllers.learning.adapters",
+    # the game's per-step helpers and SchemaDemo (issue 14, per-step path)
+    "tbsim.geometry.units",
+    "tbsim.objects.robot",
+    "tbsim.controllers.soccer.jsemantics",
+    "tbsim.controllers.soccer.schemademo",
+    "tbsim.kernel.kernel",
 ]
 
 #: Where setup.cfg maps packages from (tbsim.controllers lives in controllers/ in the checkout).
@@ -114,7 +120,7 @@ EXTENSIONS = [
     Extension(
         "tbsim.jmath._cfdlibm",
         sources=["tbsim/jmath/_cfdlibm.c"],
-        depends=["tbsim/jmath/_cfdlibm_trig.c", "tbsim/jmath/_cfdlibm_inverse.c"],
+        depends=["tbsim/jmath/_cfdlibm_trig.c", "tbsim/jmath/_cfdlibm_inverse.c", "tbsim/jmath/_jm_api.h"],
         libraries=[] if sys.platform == "win32" else ["m"],
         optional=True,
     ),
@@ -129,7 +135,8 @@ def cython_extensions() -> list[Extension]:
     except ImportError:
         print("tbsim: Cython is not installed; the per-step path installs as pure Python", file=sys.stderr)
         return []
-    modules = [Extension(name, [source_of(name)], optional=True) for name in CYTHON_MODULES]
+    modules = [Extension(name, [source_of(name)], include_dirs=["."], depends=["tbsim/jmath/_jm_api.h"],
+                         optional=True) for name in CYTHON_MODULES]
     try:
         return cythonize(
             modules,

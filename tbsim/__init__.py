@@ -115,6 +115,12 @@ COMPILED_MODULES = (
     "tbsim.learning.traces",
     "tbsim.learning.rows",
     "tbsim.controllers.learning.adapters",
+    # the game's per-step helpers and SchemaDemo (issue 14, per-step path)
+    "tbsim.geometry.units",
+    "tbsim.objects.robot",
+    "tbsim.controllers.soccer.jsemantics",
+    "tbsim.controllers.soccer.schemademo",
+    "tbsim.kernel.kernel",
 )
 
 

@@ -13,6 +13,7 @@ world; one process runs one mode at a time.
 from __future__ import annotations
 
 import math as _math
+import sys
 
 MODES = ("fast", "exact")
 
@@ -43,6 +44,18 @@ def use(mode: str) -> None:
     else:
         raise ValueError(f"unknown math mode {mode!r}; choose one of {', '.join(MODES)}")
     _mode = mode
+    _set_compiled_exact(mode == "exact")
+
+
+def _set_compiled_exact(exact: bool) -> None:
+    """Tell compiled modules (``cjm.pxd``) whether their trig calls may run the C fdlibm directly:
+    only in the exact mode, and only when that self-tested extension is the fdlibm in use. The flag
+    lives in ``_cfdlibm``, so it can only be on once that is imported; nothing is imported here."""
+    cfdlibm = sys.modules.get("tbsim.jmath._cfdlibm")
+    if cfdlibm is None:
+        return
+    fdlibm = sys.modules.get("tbsim.jmath.fdlibm")
+    cfdlibm._set_exact(exact and fdlibm is not None and fdlibm.IMPLEMENTATION == "compiled")
 
 
 def mode() -> str:
