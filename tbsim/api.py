@@ -69,7 +69,36 @@ def make_kernel(
     ``west``/``east`` replace the control system of every robot on that side (x < 0 in the file
     is West); ``options`` are what ``--set`` gives; ``paths`` are ``--path`` directories;
     ``plugins`` are extra plugin objects (modules or instances with ``@hookimpl`` functions).
+    An option value of the wrong type for a class that declares the option raises
+    :class:`~tbsim.errors.TbsimError`, as ``--set`` does on the command line.
     """
+    kernel = build_kernel(scene, seed=seed, timeout=timeout, trials=trials, math=math, west=west,
+                          east=east, options=options, paths=paths, plugins=plugins)
+    if options:
+        from tbsim.errors import raise_all
+        from tbsim.kernel.option_check import check_options
+
+        report = check_options(kernel.scene, kernel.registry, option_strings(options),
+                               label="option")
+        raise_all(report.errors)
+    return kernel
+
+
+def build_kernel(
+    scene: "Scene | str | os.PathLike[str]",
+    *,
+    seed: int | None = None,
+    timeout: int | None = None,
+    trials: int | None = None,
+    math: str = "exact",
+    west: str | None = None,
+    east: str | None = None,
+    options: Mapping[str, Any] | None = None,
+    paths: Sequence[str] = (),
+    plugins: Iterable[object] = (),
+) -> "Kernel":
+    """:func:`make_kernel` without its option check (the command line checks ``--set`` itself,
+    printing its warnings and naming ``--set`` in its messages)."""
     from tbsim.kernel.kernel import Kernel
     from tbsim.plugins import build_registry, make_plugin_manager
 

@@ -115,11 +115,13 @@ def prepare(specs: Iterable[RunSpec], *, warn: Any = None) -> list[PreparedRun]:
     from tbsim import dsc, jmath
     from tbsim.errors import raise_all
     from tbsim.kernel.loader import unresolved_classes
+    from tbsim.kernel.option_check import check_options
     from tbsim.plugins import build_registry, make_plugin_manager
 
     scenes: dict[str, Any] = {}
     registries: dict[tuple[str, ...], Any] = {}
     checked: set[tuple[Any, ...]] = set()
+    told: set[str] = set()  # option warnings, each once
     out = []
     for spec in specs:
         if spec.math not in jmath.MODES:
@@ -136,7 +138,7 @@ def prepare(specs: Iterable[RunSpec], *, warn: Any = None) -> list[PreparedRun]:
         if spec.paths not in registries:
             registries[spec.paths] = build_registry(make_plugin_manager(), paths=spec.paths)
         registry = registries[spec.paths]
-        key = (spec.paths, id(base), spec.west, spec.east)
+        key = (spec.paths, id(base), spec.west, spec.east, spec.options)
         if key not in checked:  # every class, as `tbsim run` checks them, before any game plays
             for side, name in (("west", spec.west), ("east", spec.east)):
                 if name:  # a name given by --west/--east is reported there, not at a robot line
@@ -145,6 +147,12 @@ def prepare(specs: Iterable[RunSpec], *, warn: Any = None) -> list[PreparedRun]:
                     except TbsimError as exc:
                         raise TbsimError(f"--{side} {name}: {exc.message}") from None
             raise_all(unresolved_classes(scene, registry))
+            report = check_options(scene, registry, dict(spec.options))
+            for w in report.warnings if warn else ():
+                if w.message not in told:
+                    told.add(w.message)
+                    warn(w)
+            raise_all(report.errors)
             checked.add(key)
         timeout = scene.settings.timeout if spec.timeout is None else int(spec.timeout)
         if timeout <= 0:

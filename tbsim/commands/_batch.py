@@ -116,7 +116,7 @@ def play_from_args(
     specs = [RunSpec(file=args.file, scene=scene, seed=seed, west=w, east=e, options=options,
                      math=math_of(args), timeout=args.timeout, paths=tuple(args.path))
              for seed in seeds_of(args) for w, e in pairs]
-    runs = prepare(specs)
+    runs = prepare(specs, warn=lambda w: print(w.format(), file=sys.stderr))
     if args.record_dir is not None:
         runs = _with_replays(runs, args.record_dir, args.record_seeds)
     results, resumed = run_batch(runs, args.out, jobs=args.jobs, backend=args.backend,

@@ -161,7 +161,7 @@ def make_kernel(args: argparse.Namespace, scene: Any = None) -> Any:
         for w in scene_name_warnings(scene, registry):  # the loader only logs these
             raise TbsimError(w.message, w.pos, w.source_line)
     options = parse_sets(args.set)
-    kernel = api.make_kernel(
+    kernel = api.build_kernel(
         scene,
         seed=args.seed,
         timeout=args.timeout,
@@ -176,7 +176,7 @@ def make_kernel(args: argparse.Namespace, scene: Any = None) -> Any:
 
 def check_scene_options(scene: Any, registry: Any, options: dict[str, str], strict: bool) -> None:
     """Warn (stderr) about option keys nothing reads; raise for values of the wrong type."""
-    from tbsim.commands._options import check_options
+    from tbsim.kernel.option_check import check_options
     from tbsim.errors import raise_all
 
     report = check_options(scene, registry, options, strict=strict)

@@ -81,7 +81,7 @@ def run(args: argparse.Namespace) -> int:
 
                 raise_all(unresolved_classes(scene, registry))
                 scene = _with_name_warnings(scene, registry, args.strict)
-                from tbsim.commands._options import check_options
+                from tbsim.kernel.option_check import check_options
 
                 report = check_options(scene, registry, sets, strict=args.strict)
                 raise_all(report.errors)

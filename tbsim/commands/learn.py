@@ -27,6 +27,7 @@ from tbsim.commands._common import (
     add_set,
     check_jobs,
     math_of,
+    check_scene_options,
     parse_sets,
 )
 from tbsim.errors import TbsimError
@@ -103,6 +104,7 @@ def probe_scenario(path: str, options: dict[str, str], seed: int, math: str) -> 
     scene = dsc.load(path)
     kernel = Kernel(scene, seed=seed, timeout=0, trials=1, options={**options, "episodes": "1"},
                     math=math)
+    check_scene_options(kernel.scene, kernel.registry, options, False)  # typos warn, as in run
     try:
         world = kernel.start_trial()
     except ControllerError as exc:  # a bad option is the user's error, not the controller's

@@ -89,3 +89,12 @@ def test_the_api_names_are_exported():
         assert name in tbsim.__all__ and getattr(tbsim, name) is not None
     with pytest.raises(AttributeError):
         tbsim.no_such_name  # noqa: B018
+
+
+def test_an_option_of_the_wrong_type_is_refused_before_anything_runs():
+    """As ``--set alpha=x`` on the command line: the class that declares alpha says what it wants."""
+    shooting = ROOT / "descriptions" / "shooting.dsc"
+    with pytest.raises(TbsimError, match=r"option alpha=x: value 'x': expected a number "
+                                         r"\(LearningShooter reads alpha"):
+        tbsim.make_kernel(shooting, options={"alpha": "x"})
+    tbsim.make_kernel(shooting, options={"alpha": 0.1})  # a number is fine, as a float or a string

@@ -105,8 +105,15 @@ CASES: dict[str, Case] = {
                             "error: --set alpha=x: value 'x': expected a number (LearningShooter reads alpha"),
     "snapshot-set-alpha-x": Case(("snapshot", "{shooting}", "{tmp}/s.svg", "--set", "alpha=x"),
                                  None, "error: --set alpha=x: value 'x': expected a number"),
+    "batch-set-alpha-x": Case(("batch", "{shooting}", "--seeds", "1", "--timeout", "100", "--set",
+                               "alpha=x", "--out", "{tmp}/bs.csv"), None,
+                              "error: --set alpha=x: value 'x': expected a number (LearningShooter reads alpha"),
+    "tournament-set-alpha-x": Case(("tournament", "{shooting}", "--teams", "LearningShooter,BasicTeam",
+                                    "--seeds", "1", "--timeout", "100", "--set", "alpha=x",
+                                    "--out", "{tmp}/ts.csv"), None,
+                                   "error: --set alpha=x: value 'x': expected a number"),
     "learn-set-alpha-x": Case(("learn", "{shooting}", "--set", "alpha=x", "--out", "{tmp}/l"),
-                              None, "error: --set alpha=x: option alpha='x' (LearningShooter): expected a number"),
+                              None, "error: --set alpha=x: value 'x': expected a number (LearningShooter reads alpha"),
     # weights
     "run-missing-weights": Case(("run", "{shooting}", "--set", "load_weights={tmp}/nonexistent.npz"),
                                 None, "cannot load these weights: {tmp}/nonexistent.npz: no such file"),
@@ -179,3 +186,14 @@ def test_bad_input(name: str, inputs: Path) -> None:
     else:
         assert lines[first + 1] == "  " + case.line, report
         assert lines[first + 2] == "  " + " " * (col - 1) + "^", report
+
+
+def test_batch_warns_once_about_an_option_nothing_reads(inputs: Path) -> None:
+    """A misspelt --set key in a batch: one warning with a did-you-mean, and the games still play
+    (nothing a user wrote is silently dropped, and nothing stops for a key a class may not declare)."""
+    done = subprocess.run(
+        [sys.executable, "-m", "tbsim", "batch", str(SHOOTING), "--seeds", "1-2", "--timeout", "100",
+         "--set", "alpah=0.1", "--out", str(inputs / "typo.csv")],
+        capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert done.stderr.count("nothing in this scene reads the option 'alpah'; did you mean 'alpha'?") == 1

@@ -1,4 +1,4 @@
-"""Typo and type checks for a scene's ``dictionary`` keys and ``--set`` values (check and run).
+"""Typo and type checks for a scene's ``dictionary`` keys and ``--set`` values.
 
 Every class of the scene is resolved as ``tbsim run`` resolves it, and its declared options
 (:mod:`tbsim.plugins.options`) are collected. A key that some class declares has its value
@@ -89,8 +89,9 @@ def _positions(scene: Any, key: str) -> tuple[SourcePos | None, SourcePos | None
 
 
 def check_options(scene: Any, registry: Any, sets: dict[str, str] | None = None,
-                  *, strict: bool = False) -> OptionReport:
-    """Check the scene's ``dictionary`` entries and the ``--set`` values ``sets``."""
+                  *, strict: bool = False, label: str = "--set") -> OptionReport:
+    """Check the scene's ``dictionary`` entries and the ``--set`` values ``sets`` (named
+    ``label`` in messages: the Python API calls them ``option``)."""
     report = OptionReport()
     declarations: list[tuple[str, tuple[Option, ...]]] = []
     for name, cls, pos in scene_classes(scene, registry):
@@ -109,7 +110,7 @@ def check_options(scene: Any, registry: Any, sets: dict[str, str] | None = None,
         else:
             key_pos = value_pos = None
             line = None
-            what = f"--set {key}={value}"
+            what = f"{label} {key}={value}"
         readers = [(owner, o) for owner, opts in declarations for o in opts if o.name == key]
         if readers:
             for owner, option in readers:
