@@ -8,11 +8,23 @@ Every value converts to plain JSON with ``to_json_dict()`` for ``tbsim check --j
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Union
 
 from tbsim.errors import SourcePos, TbsimWarning
+
+
+@dataclass(frozen=True)
+class DictionarySpans:
+    """Positions on a ``dictionary`` line: the key, the value (the key's, if it has none), the
+    ``/`` that cut the value short (None if nothing did), and the line's text (None if unknown)."""
+
+    key: SourcePos
+    value: SourcePos
+    comment_cut: SourcePos | None
+    line: str | None
 
 #: TeamBots' object array (and control-system array) holds 1000 entries (spec §2.8): it crashes on
 #: entity 1001. ``tbsim check`` warns at the entity, and the loader refuses such a scene.
@@ -243,6 +255,32 @@ class Scene:
         if pos is None or pos.file != self.path or not 1 <= pos.line <= len(self.source_lines):
             return None
         return self.source_lines[pos.line - 1]
+
+    def dictionary_spans(self, key: str) -> DictionarySpans | None:
+        """Where the (last) ``dictionary KEY VALUE`` line stands: its key, its value, and a
+        ``/`` that cut the value short, or None if the key came from no line of this file."""
+        pos = dict(self.dictionary_positions).get(key)
+        if pos is None:
+            return None
+        line = self.source_line(pos)
+        if line is None:
+            return DictionarySpans(pos, pos, None, None)
+        value = r"((?:\"[^\"]*\"|'[^']*'|[^/\"'])*)"  # up to a "/" outside quotes
+        m = re.compile(r"dictionary[ \t]+(" + re.escape(key) + r")([ \t]*)" + value).match(
+            line, pos.col - 1)
+        if m is None:
+            return DictionarySpans(pos, pos, None, line)
+        key_pos = SourcePos(pos.file, pos.line, m.start(1) + 1)
+        value_pos = SourcePos(pos.file, pos.line, m.start(3) + 1) if m.group(3).strip() else key_pos
+        cut = None
+        rest = line[m.end():]
+        # a "/" starts a comment (TeamBots' tokenizer): a single "/" followed by more text, glued
+        # to the value or standing where the value should be, most likely meant a path
+        glued = bool(m.group(3)) and not m.group(3)[-1].isspace()
+        if rest.startswith("/") and len(rest) > 1 and rest[1] not in "/* \t" and (
+                glued or not m.group(3).strip()):
+            cut = SourcePos(pos.file, pos.line, m.end() + 1)
+        return DictionarySpans(key_pos, value_pos, cut, line)
 
     def settings_pos(self, name: str) -> SourcePos | None:
         """Where the statement that set ``Settings.<name>`` stands (the last one), or None."""

@@ -78,6 +78,13 @@ def positioned(exc: TbsimError, scene: "Scene", options: Mapping[str, str] | Non
     if isinstance(exc, OptionError):
         if options and exc.key in options:
             return OptionError(f"--set {exc.key}={options[exc.key]}: {exc.message}", exc.key)
+        spans = scene.dictionary_spans(exc.key)
+        if spans is not None:  # at the value (the key, if it has none), with why it is cut short
+            message = exc.message
+            if spans.comment_cut is not None:
+                message += (" (a / starts a comment in a .dsc file, as in TeamBots: quote the"
+                            " value to keep it whole)")
+            return OptionError(message, exc.key, spans.value, spans.line)
         pos = scene.settings_pos(f"dictionary {exc.key}")
         if pos is not None:
             return OptionError(exc.message, exc.key, pos, _source_line(scene, pos))

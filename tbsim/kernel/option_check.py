@@ -10,14 +10,13 @@ classes are undeclared. ``strict`` makes read-by-nothing keys errors.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 from typing import Any
 
 from tbsim.errors import SourcePos, TbsimError, TbsimWarning
 from tbsim.plugins.options import Option, declared_options, did_you_mean, option_problem
 
-__all__ = ["OptionReport", "check_options", "scene_classes"]
+__all__ = ["OptionReport", "check_options", "comment_cut_warning", "scene_classes"]
 
 
 @dataclass
@@ -69,23 +68,26 @@ def scene_classes(scene: Any, registry: Any) -> list[tuple[str, Any, SourcePos |
     return list(found.values())
 
 
-_KEY_AND_VALUE = r"dictionary[ \t]+({key})[ \t]*"
-
-
 def _positions(scene: Any, key: str) -> tuple[SourcePos | None, SourcePos | None, str | None]:
-    """Where a dictionary key and its value stand (the value's column is found on the line)."""
-    pos = dict(getattr(scene, "dictionary_positions", ()) or ()).get(key)
-    if pos is None:
+    """Where a dictionary key and its value stand."""
+    spans = scene.dictionary_spans(key) if hasattr(scene, "dictionary_spans") else None
+    if spans is None:
         return None, None, None
-    line = scene.source_line(pos)
-    if line is None:
-        return pos, pos, None
-    m = re.compile(_KEY_AND_VALUE.format(key=re.escape(key))).match(line, pos.col - 1)
-    if m is None:
-        return pos, pos, line
-    key_pos = SourcePos(pos.file, pos.line, m.start(1) + 1)
-    value_pos = SourcePos(pos.file, pos.line, m.end() + 1) if m.end() < len(line) else key_pos
-    return key_pos, value_pos, line
+    return spans.key, spans.value, spans.line
+
+
+def comment_cut_warning(scene: Any, key: str, value: str) -> TbsimWarning | None:
+    """A warning when a ``/`` cut a dictionary value short: TeamBots reads it as the start of a
+    comment (so does tbsim), which turns ``results/run000.npz`` into ``results``."""
+    spans = scene.dictionary_spans(key) if hasattr(scene, "dictionary_spans") else None
+    if spans is None or spans.comment_cut is None:
+        return None
+    rest = (spans.line or "")[spans.comment_cut.col - 1:].split()[0] if spans.line else "/"
+    meant = (value + rest) if value else rest
+    return TbsimWarning(
+        f"dictionary {key}: the value is read as {value!r}: a / starts a comment in a .dsc file "
+        f"(as in TeamBots); quote the value to keep it whole: \"{meant}\"", spans.comment_cut,
+        spans.line)
 
 
 def check_options(scene: Any, registry: Any, sets: dict[str, str] | None = None,
@@ -107,6 +109,9 @@ def check_options(scene: Any, registry: Any, sets: dict[str, str] | None = None,
         if origin == "dictionary":
             key_pos, value_pos, line = _positions(scene, key)
             what = f"dictionary {key}"
+            cut = comment_cut_warning(scene, key, value)
+            if cut is not None:
+                report.warnings.append(cut)
         else:
             key_pos = value_pos = None
             line = None

@@ -24,6 +24,8 @@ ROBOCUP = REPO / "descriptions" / "robocup.dsc"
 #: the robot line of shooting.dsc that names the learning controller (column 50: its class)
 SHOOTER_LINE = "robot EDU.gatech.cc.is.abstractrobot.SocSmallSim LearningShooter -0.5 0 0 xEAEA00 xFFFFFF 1"
 UNKNOWN_LINE = "object EDU.gatech.cc.is.simulation.NoSuchBall 0 0 0 0.02 x0 x0 3"
+CUT_LINE = "dictionary load_weights results/run000.npz"
+CUT_LINE_NO = len(SHOOTING.read_text(encoding="latin-1").splitlines()) + 1
 UNKNOWN_TEAM_LINE = "robot EDU.gatech.cc.is.abstractrobot.SocSmallSim NoSuchTeam -1 0 0 x0 x0 1"
 
 
@@ -112,6 +114,10 @@ CASES: dict[str, Case] = {
                                     "--seeds", "1", "--timeout", "100", "--set", "alpha=x",
                                     "--out", "{tmp}/ts.csv"), None,
                                    "error: --set alpha=x: value 'x': expected a number"),
+    "run-dictionary-path-cut-by-a-comment": Case(
+        ("run", "{tmp}/cutpath.dsc"), ("cutpath.dsc", CUT_LINE_NO, 25),
+        "cannot load these weights: results: no such file (a / starts a comment in a .dsc file",
+        CUT_LINE),
     "learn-set-alpha-x": Case(("learn", "{shooting}", "--set", "alpha=x", "--out", "{tmp}/l"),
                               None, "error: --set alpha=x: value 'x': expected a number (LearningShooter reads alpha"),
     # weights
@@ -153,6 +159,9 @@ def inputs(tmp_path: Path) -> Path:
     (tmp_path / "zero.dsc").write_text("timestep 0\ntimeout 100\n")
     (tmp_path / "notimeout.dsc").write_text("bounds -1 1 -1 1\n")
     (tmp_path / "timeout0.dsc").write_text("bounds -1 1 -1 1\ntimeout 0\n")
+    # a "/" starts a comment (TeamBots' tokenizer): the unquoted path is read as "results"
+    (tmp_path / "cutpath.dsc").write_text(SHOOTING.read_text(encoding="latin-1") + CUT_LINE + "\n",
+                                          encoding="latin-1")
     return tmp_path
 
 
