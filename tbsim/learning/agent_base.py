@@ -142,6 +142,14 @@ class LinearAgent:
         self._wt = np.full((self.n_weights, self.n_actions), self.initial_weight)
         self._wf = self._wt.reshape(-1)  # flat view: index = feature * n_actions + action
         self._rows = WeightRows(self._wf, self.n_actions)  # the compiled build's reads of _wf
+        cls = type(self)
+        #: the compiled build's one-call learning step (WeightRows.td_step) stands in for
+        #: _values + _choose + _mark, so only while a subclass overrides none of them
+        self._fused = (_ROWS_COMPILED and kind != "replacing-clear"
+                       and cls._values is LinearAgent._values
+                       and cls._choose is LinearAgent._choose
+                       and cls._mark is LinearAgent._mark)
+        self._accumulate = kind == "accumulating"
         self.seed(seed)
         self._traces = SparseTraces()
         self._learning = True

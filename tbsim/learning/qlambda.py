@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from tbsim.learning.agent_base import LinearAgent
+from tbsim.learning.rows import NAIVE, WATKINS
 from tbsim.learning.sarsa import PaperOrderingAgent
 
 __all__ = ["WatkinsQLambda", "NaiveQLambda", "PengQLambda"]
@@ -54,6 +55,9 @@ class WatkinsQLambda(PaperOrderingAgent):
         if not self._in_episode:
             self._require_episode("step")
         x = self._features(observation)
+        if self._fused and action is None and self._learning and not (
+                self.cut_on == "post_update" and self.cuts_traces):
+            return self._fused_step(WATKINS if self.cuts_traces else NAIVE, reward, x, discount)
         values = self._values(x)
         if not self._learning:
             a = self._choose(values) if action is None else self._checked_action(action)

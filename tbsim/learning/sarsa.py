@@ -17,6 +17,7 @@ from __future__ import annotations
 from typing import Any
 
 from tbsim.learning.agent_base import LinearAgent
+from tbsim.learning.rows import SARSA
 
 __all__ = ["SarsaLambda", "PaperOrderingAgent"]
 
@@ -65,6 +66,22 @@ class PaperOrderingAgent(LinearAgent):
     def _truncation_target(self, values: list[float]) -> float:
         raise NotImplementedError
 
+    def _fused_step(self, mode: int, reward: float, x: Any, discount: float | None) -> int:
+        """The compiled build's learning step in one call (:meth:`WeightRows.td_step`): the
+        same values, draws and updates as the subclass's ``step`` with ``action=None``."""
+        g = self.gamma if discount is None else discount
+        rows = self._rows
+        tr = self._traces
+        a = rows.td_step(tr, x.tolist(), reward, g, g * self.lam, self.zmin, self.alpha,
+                         self.epsilon, self._uniform, self._q_last, mode, self._accumulate)
+        self.last_td_error = rows.delta
+        if self.trace_capacity is not None and len(tr) > self.trace_capacity:
+            self._enforce_capacity()
+        self._q_last = rows.value_a if self.stale_q_last else rows.q_new
+        self.steps += 1
+        self._x, self._a = x, a
+        return a
+
 
 class SarsaLambda(PaperOrderingAgent):
     """On-policy Sarsa(λ) with ``traces`` = accumulating | replacing | replacing-clear | none."""
@@ -83,6 +100,8 @@ class SarsaLambda(PaperOrderingAgent):
         if not self._in_episode:
             self._require_episode("step")
         x = self._features(observation)
+        if self._fused and action is None and self._learning:
+            return self._fused_step(SARSA, reward, x, discount)
         values = self._values(x)
         a = self._choose(values) if action is None else self._checked_action(action)
         if self._learning:

@@ -1,5 +1,6 @@
-# Static types for the compiled build of traces.py: TraceBuffers (the store's per-step loops)
-# becomes an extension type whose buffers are typed once; SparseTraces stays a Python class.
+# Static types for the compiled build of traces.py: TraceBuffers (the store's per-step loops) and
+# SparseTraces (the store) become extension types, so the agents' fused step (rows.pxd) calls the
+# store's per-step methods as C functions and reads its counters as C fields.
 cimport cython
 
 cdef class TraceBuffers:
@@ -18,3 +19,31 @@ cdef class TraceBuffers:
     @cython.locals(count=Py_ssize_t, low=double, a=double, slot=Py_ssize_t, last=Py_ssize_t,
                    moved=Py_ssize_t, idx="Py_ssize_t[::1]", val="double[::1]")
     cpdef tuple drop_slots(self, dict pos, Py_ssize_t n, double threshold, bint signed)
+
+
+cdef class SparseTraces:
+    cdef public object _idx, _val
+    cdef public TraceBuffers _buffers
+    cdef public dict _pos
+    cdef public Py_ssize_t _n
+    cdef public double _scale, _low
+    cdef public bint signed
+
+    cpdef clear(self)
+
+    @cython.locals(stored=double, a=double)
+    cpdef set_many(self, object flats, double value)
+
+    @cython.locals(stored=double, low=double, new=double, a=double)
+    cpdef add_many(self, object flats, double value)
+
+    @cython.locals(n=Py_ssize_t)
+    cpdef add_to(self, object flat_weights, double step)
+
+    @cython.locals(scale=double, threshold=double)
+    cpdef decay(self, double factor, double zmin)
+
+    cpdef drop_below(self, double zmin)
+
+    @cython.locals(n=Py_ssize_t, dropped=Py_ssize_t, low=double)
+    cpdef _drop_stored_below(self, double threshold)
