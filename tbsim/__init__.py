@@ -121,6 +121,15 @@ COMPILED_MODULES = (
     "tbsim.controllers.soccer.jsemantics",
     "tbsim.controllers.soccer.schemademo",
     "tbsim.kernel.kernel",
+    # -- the learning scenarios' referees and controllers (issue 14, learning round 2):
+    #    untyped, so their per-step code runs without the interpreter --
+    "tbsim.scenarios.referee",
+    "tbsim.scenarios.interception",
+    "tbsim.scenarios.shooting",
+    "tbsim.controllers.learning.base",
+    "tbsim.controllers.learning.interceptor",
+    "tbsim.controllers.learning.shooter",
+    "tbsim.controllers.learning.goalie",
 )
 
 

@@ -39,6 +39,7 @@ def uniform_of(rng: np.random.Generator) -> Callable[[], float]:
     def uniform() -> float:
         return (raw() >> 11) * _TWO_M53
 
+    uniform.raw = raw  # type: ignore[attr-defined]  # compiled callers draw with it directly
     return uniform
 
 

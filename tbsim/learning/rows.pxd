@@ -11,6 +11,7 @@ cdef class WeightRows:
     cdef double[::1] q
     cdef Py_ssize_t[::1] feat
     cdef public double delta, value_a, q_new
+    cdef object uniform, raw
 
     @cython.locals(wf="double[:]", A=Py_ssize_t, a=Py_ssize_t, f=Py_ssize_t, total=double,
                    out=list)
@@ -29,3 +30,6 @@ cdef class WeightRows:
     cpdef Py_ssize_t td_step(self, SparseTraces tr, list xs, double reward, double g, double gl,
                              double zmin, double alpha, double eps, object uniform,
                              double q_last, int mode, bint accumulate) except -1
+
+    @cython.locals(r="unsigned long long")
+    cdef double _draw(self) except? -1.0

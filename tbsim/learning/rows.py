@@ -39,6 +39,8 @@ class WeightRows:
         self.delta = 0.0
         self.value_a = 0.0
         self.q_new = 0.0
+        self.uniform = None  # td_step's generator, and its raw 64-bit draws if it has them
+        self.raw = None
 
     def column_sums(self, x: list[int]) -> list[float]:
         """Q(s, ·) = ``np.add.reduce(wt.take(x, 0), 0).tolist()``: per action, 0.0 plus the
@@ -74,6 +76,9 @@ class WeightRows:
         through ``_values``, ``_choose``, the store and ``_mark``, in the same order with the
         same doubles and the same draws. Returns a'; leaves δ, Q(s', a') before the update and
         Q(s', a') recomputed in :attr:`delta`, :attr:`value_a`, :attr:`q_new`."""
+        if uniform is not self.uniform:
+            self.uniform = uniform
+            self.raw = getattr(uniform, "raw", None)
         A = self.n_actions
         m = len(xs)
         if m > self.feat.shape[0]:
@@ -94,8 +99,8 @@ class WeightRows:
                 qmax = total
                 imax = a
         # ε-greedy with random tie-breaking: LinearAgent._choose's draws
-        if eps > 0.0 and uniform() < eps:
-            a = int(uniform() * A)
+        if eps > 0.0 and self._draw() < eps:
+            a = int(self._draw() * A)
         elif qmax != qmax:  # values[0] is NaN: max() and count() find it (by identity)
             a = 0
         else:
@@ -106,7 +111,7 @@ class WeightRows:
             if count == 1:
                 a = imax
             else:
-                k = int(uniform() * count)
+                k = int(self._draw() * count)
                 a = 0
                 for i in range(A):
                     if q[i] == qmax:
@@ -133,3 +138,11 @@ class WeightRows:
             tr.set_many(flats, 1.0)
         self.q_new = self.sum_at(flats)
         return a
+
+    def _draw(self) -> float:
+        """One uniform of ``self.uniform``: policy.uniform_of's ``(raw() >> 11) * 2**-53``
+        without its Python frame when the generator is a PCG64."""
+        if self.raw is None:
+            return self.uniform()
+        r = self.raw()
+        return (r >> 11) * (1.0 / 9007199254740992.0)

@@ -102,3 +102,44 @@ def test_a_scalar_observation_still_broadcasts() -> None:
     coder = GridTileCoder([0.0], [1.0], [4], 3, seed=2)
     assert coder(0.3).tolist() == coder([0.3]).tolist() == coder(np.array([[0.3]])).tolist()
     assert coder([[0.3]]).tolist() == coder([0.3]).tolist()
+
+
+FUSED_CASES = [
+    ("sarsa", {"traces": "replacing"}),
+    ("sarsa", {"traces": "accumulating"}),
+    ("sarsa", {"traces": "none"}),
+    ("sarsa", {"traces": "replacing", "stale_q_last": True, "epsilon": 0.6}),
+    ("sarsa", {"traces": "replacing", "trace_capacity": 20}),
+    ("watkins_q_lambda", {"traces": "replacing", "epsilon": 0.4}),
+    ("watkins_q_lambda", {"traces": "accumulating", "cut_on": "post_update"}),
+    ("naive_q_lambda", {"traces": "replacing"}),
+    ("sarsa", {"traces": "replacing", "initial_weight": float("nan")}),
+]
+
+
+@pytest.mark.parametrize("name,kw", FUSED_CASES)
+def test_the_fused_step_is_the_step_by_step_path(name, kw) -> None:  # type: ignore[no-untyped-def]
+    """WeightRows.td_step (the compiled build's one-call step; plain Python here when pure)
+    gives the same actions, TD errors, weights and traces as _values + _choose + _mark, from
+    all-equal values (random tie-breaking) on, with discounts and forced actions mixed in."""
+    from tbsim.learning import make_agent
+
+    coder = GridTileCoder([0.0, 0.0], [1.0, 1.0], [4, 4], 4, seed=3)
+    settings = {"alpha": 0.05, "gamma": 0.9, "lam": 0.85, "epsilon": 0.1, "seed": 11, **kw}
+    agents = [make_agent(name, 5, None, coder, **settings) for _ in range(2)]
+    agents[0]._fused, agents[1]._fused = True, False
+    rng = np.random.default_rng(6)
+    logs: list[list[object]] = [[], []]
+    for episode in range(12):
+        stream = rng.uniform(-0.1, 1.1, (30, 2)).tolist()
+        for agent, log in zip(agents, logs):
+            log.append(agent.start(stream[0]))
+            for t, obs in enumerate(stream[1:]):
+                discount = 0.5 if t % 7 == 3 else None
+                action = 2 if t % 11 == 5 else None
+                log.append(agent.step(-1.0 + 0.1 * t, obs, discount=discount, action=action))
+                log.append((agent.last_td_error.hex(), agent._q_last.hex(), agent.n_traces))
+            agent.end(5.0 if episode % 2 else 0.0, observation=stream[-1] if episode % 3 else None)
+    assert logs[0] == logs[1]
+    assert agents[0].weights.tobytes() == agents[1].weights.tobytes()
+    assert agents[0].rng.bit_generator.state == agents[1].rng.bit_generator.state
