@@ -143,3 +143,20 @@ def test_the_fused_step_is_the_step_by_step_path(name, kw) -> None:  # type: ign
     assert logs[0] == logs[1]
     assert agents[0].weights.tobytes() == agents[1].weights.tobytes()
     assert agents[0].rng.bit_generator.state == agents[1].rng.bit_generator.state
+
+
+def test_a_subclass_that_overrides_the_choice_keeps_its_own_method() -> None:
+    """The fused step stands in for _values/_choose/_mark only while no subclass overrides
+    them: a Python subclass of SarsaLambda with its own _choose is called on every step."""
+    from tbsim.learning import SarsaLambda
+
+    class AlwaysTwo(SarsaLambda):
+        def _choose(self, values: list[float]) -> int:
+            return 2
+
+    coder = GridTileCoder([0.0], [1.0], [4], 2, seed=1)
+    agent = AlwaysTwo(4, coder.n_features, coder, alpha=0.1, gamma=0.9, lam=0.5, epsilon=0.5,
+                      seed=3)
+    assert not agent._fused
+    assert agent.start([0.2]) == 2
+    assert [agent.step(-1.0, [0.1 * i]) for i in range(8)] == [2] * 8
