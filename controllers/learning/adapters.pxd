@@ -1,6 +1,8 @@
 # Static types for the compiled build of adapters.py: the observation arithmetic as typed
-# functions (the adapters and the StateSpace dataclass stay Python classes).
+# functions (the adapters and the StateSpace dataclass stay Python classes); jm.atan2/sin/cos are
+# the C calls of tbsim/jmath/cjm.pxd.
 cimport cython
+cimport tbsim.jmath.cjm as jm
 
 @cython.locals(a=double)
 cpdef double wrap_pi(double a)
