@@ -5,8 +5,9 @@ grid (8×8×10×10, 8 tilings, seeded random offsets), 19 actions, γ = 0.93, λ
 alpha_total = 0.1, default cut-off zmin = 0.01. Goal: >= 20,000 steps/s (issue 5); compiled build,
 >= 250,000 steps/s (issue 14: the Sarsa/Q(lambda) rows take the fused compiled step, see
 docs/architecture.md). A "step" is one agent call (start, step or end), features included; the
-observation stream is generated beforehand so only the learner is timed. Times are CPU time of this process (time.process_time), best of several
-repeats, so that other load on a shared machine does not count.
+observation stream is generated beforehand so only the learner is timed. Times are CPU time of this
+process (time.process_time), best of several repeats, so that other load on a shared machine does
+not count.
 
 Streams: "walk" is a smooth random walk (about 0.08 tile widths per step and dimension, the size
 of one 50 ms SoccerBots step), in 200-step episodes; "iid" draws every state uniformly (new tiles
