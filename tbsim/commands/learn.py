@@ -69,8 +69,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_jobs(p, "parallel worker processes (default: all cores)")
     add_backend(p, "the runs")
     add_set(p, "any other controller or scenario option (repeatable)")
-    p.add_argument("--checkpoint-every", type=int, default=100, metavar="N",
-                   help="save each run's learner every N episodes, for resuming (0: at the end)")
+    p.add_argument("--checkpoint-every", type=int, default=500, metavar="N",
+                   help="save each run's learner every N episodes, for resuming (default 500: "
+                        "about half a second of learning; 0: at the end only)")
     p.add_argument("--overwrite", action="store_true",
                    help="discard results of a different configuration found in DIR")
     add_quiet(p)
