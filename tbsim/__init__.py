@@ -158,14 +158,43 @@ if pure_python_requested() and not any(isinstance(f, _PureSourceFinder) for f in
     sys.meta_path.insert(0, _PureSourceFinder())
 
 
+def _module_origin(name: str) -> str:
+    """The file ``import name`` loads, found as the import system finds it but without running any
+    module (so asking which build runs imports neither the learning library nor numpy)."""
+    module = sys.modules.get(name)
+    if module is not None:
+        return getattr(module, "__file__", None) or ""
+    spec = _module_spec(name)
+    return (spec.origin or "") if spec is not None else ""
+
+
+def _module_spec(name: str) -> Any:
+    """The spec the finders on ``sys.meta_path`` give ``name`` (its parents not imported)."""
+    path = None
+    if "." in name:
+        parent = name.rpartition(".")[0]
+        if parent in sys.modules:
+            path = getattr(sys.modules[parent], "__path__", None)
+        else:
+            parent_spec = _module_spec(parent)
+            path = parent_spec.submodule_search_locations if parent_spec is not None else None
+        if path is None:
+            return None
+    for finder in sys.meta_path:
+        find_spec = getattr(finder, "find_spec", None)
+        spec = find_spec(name, path) if find_spec is not None else None
+        if spec is not None:
+            return spec
+    return None
+
+
 def compiled_modules() -> list[str]:
-    """The modules of :data:`COMPILED_MODULES` that run compiled in this process (imports them)."""
-    import importlib
+    """The modules of :data:`COMPILED_MODULES` that run compiled in this process (by where each
+    would be loaded from; none is imported)."""
     import importlib.machinery
 
     suffixes = tuple(importlib.machinery.EXTENSION_SUFFIXES)
-    return [name for name in COMPILED_MODULES
-            if (getattr(importlib.import_module(name), "__file__", None) or "").endswith(suffixes)]
+    return [name for name in COMPILED_MODULES if _module_origin(name).endswith(suffixes)]
 
 
 def build() -> str:

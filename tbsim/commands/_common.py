@@ -174,12 +174,14 @@ def make_kernel(args: argparse.Namespace, scene: Any = None) -> Any:
     return kernel
 
 
-def check_scene_options(scene: Any, registry: Any, options: dict[str, str], strict: bool) -> None:
-    """Warn (stderr) about option keys nothing reads; raise for values of the wrong type."""
+def check_scene_options(scene: Any, registry: Any, options: dict[str, str], strict: bool,
+                        spelled: dict[str, str] | None = None) -> None:
+    """Warn (stderr) about option keys nothing reads; raise for values of the wrong type
+    (``spelled``: how the user wrote the values that came from flags of their own, by key)."""
     from tbsim.kernel.option_check import check_options
     from tbsim.errors import raise_all
 
-    report = check_options(scene, registry, options, strict=strict)
+    report = check_options(scene, registry, options, strict=strict, spelled=spelled)
     for w in report.warnings:
         print(w.format(), file=sys.stderr)
     raise_all(report.errors)

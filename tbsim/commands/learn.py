@@ -93,7 +93,14 @@ def build_options(args: argparse.Namespace) -> dict[str, str]:
     return options
 
 
-def probe_scenario(path: str, options: dict[str, str], seed: int, math: str) -> dict[str, Any]:
+def flag_spellings(args: argparse.Namespace) -> dict[str, str]:
+    """Option key -> the flag that set it as the user wrote it (``--gamma 1.5``), for messages."""
+    return {key: f"--{key.replace('_', '-')} {getattr(args, attr)}"
+            for attr, key in FLAG_OPTIONS if getattr(args, attr, None) is not None}
+
+
+def probe_scenario(path: str, options: dict[str, str], seed: int, math: str,
+                   spelled: dict[str, str] | None = None) -> dict[str, Any]:
     """Build the scene once (options are checked here, before any worker starts) and return the
     resolved configuration: learner settings, scenario settings, default episode count."""
     from tbsim import dsc
@@ -105,7 +112,7 @@ def probe_scenario(path: str, options: dict[str, str], seed: int, math: str) -> 
     scene = dsc.load(path)
     kernel = Kernel(scene, seed=seed, timeout=0, trials=1, options={**options, "episodes": "1"},
                     math=math)
-    check_scene_options(kernel.scene, kernel.registry, options, False)  # typos warn, as in run
+    check_scene_options(kernel.scene, kernel.registry, options, False, spelled)  # typos warn, as in run
     try:
         world = kernel.start_trial()
     except ControllerError as exc:  # a bad option is the user's error, not the controller's
@@ -173,7 +180,7 @@ def learn(args: argparse.Namespace) -> int:
     math = math_of(args)
     options = build_options(args)
     probe_seed = args.seed if args.seed is not None else 0
-    info = probe_scenario(args.file, options, probe_seed, math)
+    info = probe_scenario(args.file, options, probe_seed, math, flag_spellings(args))
     seed0 = args.seed if args.seed is not None else max(0, info["scene_seed"])
     episodes = args.episodes if args.episodes is not None else info["default_episodes"]
     if seed0 + args.runs - 1 > (1 << 63) - 1:

@@ -91,9 +91,11 @@ def comment_cut_warning(scene: Any, key: str, value: str) -> TbsimWarning | None
 
 
 def check_options(scene: Any, registry: Any, sets: dict[str, str] | None = None,
-                  *, strict: bool = False, label: str = "--set") -> OptionReport:
+                  *, strict: bool = False, label: str = "--set",
+                  spelled: dict[str, str] | None = None) -> OptionReport:
     """Check the scene's ``dictionary`` entries and the ``--set`` values ``sets`` (named
-    ``label`` in messages: the Python API calls them ``option``)."""
+    ``label`` in messages: the Python API calls them ``option``). ``spelled`` gives, by key,
+    how the user wrote a value that came from a flag of its own (``--gamma 1.5``)."""
     report = OptionReport()
     declarations: list[tuple[str, tuple[Option, ...]]] = []
     for name, cls, pos in scene_classes(scene, registry):
@@ -115,7 +117,7 @@ def check_options(scene: Any, registry: Any, sets: dict[str, str] | None = None,
         else:
             key_pos = value_pos = None
             line = None
-            what = f"{label} {key}={value}"
+            what = (spelled or {}).get(key) or f"{label} {key}={value}"
         readers = [(owner, o) for owner, opts in declarations for o in opts if o.name == key]
         if readers:
             for owner, option in readers:

@@ -28,11 +28,14 @@ def test_unknown_algorithm(capsys, tmp_path) -> None:  # type: ignore[no-untyped
 
 
 @pytest.mark.parametrize("argv, text", [
-    (["--set", "alpha=fast"], "option alpha='fast' (LearningInterceptor): expected a number"),
-    (["--gamma", "1.5"], "option gamma='1.5' (LearningInterceptor): expected a number in [0.0, 1.0]"),
-    (["--set", "traces=sticky"], "option traces='sticky'"),
+    (["--set", "alpha=fast"], "--set alpha=fast: value 'fast': expected a number "
+                              "(LearningInterceptor reads alpha as float in [0, inf])"),
+    (["--gamma", "1.5"], "--gamma 1.5: value '1.5': expected a number in [0, 1] "
+                         "(LearningInterceptor reads gamma as float in [0, 1])"),
+    (["--set", "traces=sticky"], "--set traces=sticky: value 'sticky': expected one of accumulating"),
     (["--algorithm", "true-online", "--traces", "replacing"], "dutch traces only"),
-    (["--set", "max_steps=0"], "option max_steps='0'"),
+    (["--set", "max_steps=0"], "--set max_steps=0: value '0': expected an integer >= 1 "
+                               "(tbsim.scenarios.InterceptionReferee reads max_steps as int"),
     (["--runs", "0"], "--runs must be at least 1"),
     (["--episodes", "0"], "--episodes must be at least 1"),
 ])

@@ -53,11 +53,17 @@ def test_killed_experiment_resumes_to_the_uninterrupted_result(whole: Path, tmp_
     proc = subprocess.Popen(_command(cut), env=tmp_env(), stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, start_new_session=True)
     deadline = time.monotonic() + 300
-    while _complete_runs(cut) < 3 and proc.poll() is None and time.monotonic() < deadline:
-        time.sleep(0.05)
+    while _complete_runs(cut) < 1 and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.02)
+    # The whole job is frozen first, so that "some runs done, not all" is a fact when the signal
+    # is sent, however fast the runs are and however loaded the machine is.
+    os.killpg(proc.pid, signal.SIGSTOP)
     assert proc.poll() is None, "the run finished before it could be interrupted"
+    assert 0 < _complete_runs(cut) < n_runs, "no run or every run done before the interruption"
     os.killpg(proc.pid, sig)  # the whole job, as a terminal's Ctrl-C or a kill of the job does
+    os.killpg(proc.pid, signal.SIGCONT)
     proc.wait(timeout=60)
+    assert proc.returncode != 0
     assert 0 < _complete_runs(cut) < n_runs
     again = subprocess.run(_command(cut, "--quiet"), env=tmp_env(), capture_output=True,
                            text=True, timeout=600)
