@@ -130,6 +130,25 @@ COMPILED_MODULES = (
     "tbsim.controllers.learning.interceptor",
     "tbsim.controllers.learning.shooter",
     "tbsim.controllers.learning.goalie",
+    # -- the other stock teams (issue 14, the stock teams): untyped, so their per-step code
+    #    runs without the interpreter --
+    "tbsim.controllers.soccer.brianteam",
+    "tbsim.controllers.soccer.brispec",
+    "tbsim.controllers.soccer.cdteamhetero",
+    "tbsim.controllers.soccer.commteam",
+    "tbsim.controllers.soccer.daveheterog",
+    "tbsim.controllers.soccer.doogheterog",
+    "tbsim.controllers.soccer.dooghomog",
+    "tbsim.controllers.soccer.dteam",
+    "tbsim.controllers.soccer.femmebotsheterog",
+    "tbsim.controllers.soccer.gotoball",
+    "tbsim.controllers.soccer.junteamheterog",
+    "tbsim.controllers.soccer.kechze",
+    "tbsim.controllers.soccer.loneforwardteamhomog",
+    "tbsim.controllers.soccer.mattihetero",
+    "tbsim.controllers.soccer.permhomog",
+    "tbsim.controllers.soccer.schemanewhetero",
+    "tbsim.controllers.soccer.sibheterog",
 )
 
 

@@ -1,0 +1,2 @@
+# The compiled build of dooghomog.py: the team stays a plain Python class, compiled
+# without static types, so its per-step code runs without the bytecode interpreter.
