@@ -45,13 +45,21 @@ def whole(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return out
 
 
+def _sigint_as_in_a_terminal() -> None:
+    """A job started in the background by a non-interactive shell (as CI may start this suite)
+    inherits SIGINT ignored, and Python then never raises KeyboardInterrupt; a terminal's
+    foreground job has SIGINT at its default, which is what the Ctrl-C case needs."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT])
 def test_killed_experiment_resumes_to_the_uninterrupted_result(whole: Path, tmp_path: Path,
                                                                sig: int) -> None:
     cut = tmp_path / "cut"
     n_runs = _complete_runs(whole)
     proc = subprocess.Popen(_command(cut), env=tmp_env(), stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL, start_new_session=True)
+                            stderr=subprocess.DEVNULL, start_new_session=True,
+                            preexec_fn=_sigint_as_in_a_terminal)
     deadline = time.monotonic() + 300
     while _complete_runs(cut) < 1 and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.02)
@@ -63,7 +71,7 @@ def test_killed_experiment_resumes_to_the_uninterrupted_result(whole: Path, tmp_
     os.killpg(proc.pid, sig)  # the whole job, as a terminal's Ctrl-C or a kill of the job does
     os.killpg(proc.pid, signal.SIGCONT)
     proc.wait(timeout=60)
-    assert proc.returncode != 0
+    assert proc.returncode == (130 if sig == signal.SIGINT else -sig)  # "tbsim: interrupted"
     assert 0 < _complete_runs(cut) < n_runs
     again = subprocess.run(_command(cut, "--quiet"), env=tmp_env(), capture_output=True,
                            text=True, timeout=600)
