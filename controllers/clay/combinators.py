@@ -343,11 +343,15 @@ class i_Merge_ba(IntNode):
             self.val = 0
             self.lasttime = t
             embedded = self.embedded
-            if embedded[0] is not None:
-                self.val = embedded[0].int_value(t)
+            b = embedded[0]
+            if b is not None:
+                self.val = b.int_value(t)
             i = 1
-            while i < MAX_EMBEDDED and embedded[i] is not None:
-                self.val = self.val * 2 + embedded[i].int_value(t)
+            while i < MAX_EMBEDDED:
+                b = embedded[i]
+                if b is None:
+                    break
+                self.val = self.val * 2 + b.int_value(t)
                 i += 1
         return self.val
 

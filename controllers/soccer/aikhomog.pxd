@@ -4,8 +4,10 @@ cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_
 cimport cython
 cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2
+from tbsim.controllers.soccer.aik_obstacles cimport angle_a, free_direction
+from tbsim.controllers.soccer.jsemantics cimport acos, ieee_div, java_int, rad_to_deg_int
 
-cdef double _HALF_PI, _HALF_WIDTH, _HALF_LENGTH
+cdef double PI, PI2, RANGE, RADIUS, MARGIN, GOALIE_G, _HALF_PI, _HALF_WIDTH, _HALF_LENGTH
 
 @cython.locals(m=Vec2, r=double, t=double)
 cpdef _to_centres(list mates)

@@ -25,5 +25,6 @@ cdef class SocSmallBody(SocSmallSensors):
                    nt=double, s=double, vx=double, vy=double, vt=double, vr=double, mvx=double,
                    mvy=double, mt=double, mr=double, x=double, y=double, ppx=double, ppy=double,
                    ok=bint, o=SimulatedObject, dx=double, dy=double, d=double, r=double,
-                   sx=double, sy=double)
+                   sx=double, sy=double, pi=double, pi2=double, max_steer=double, radius=double,
+                   field_x=double, field_y=double)
     cpdef step(self, dt_ms, world)

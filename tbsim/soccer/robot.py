@@ -128,30 +128,37 @@ class SocSmallBody(SocSmallSensors):
                 )
         self.time += dt_ms
         dt = dt_ms / 1000.0
+        # the constants as locals (typed doubles in the compiled build: robot.pxd)
+        pi = PI
+        pi2 = PI2
+        max_steer = MAX_STEER
+        radius = RADIUS
+        field_x = FIELD_X
+        field_y = FIELD_Y
         # Turn, rate-limited: Units.BestTurnRad written out (it is on every robot's step).
         st = self.st
         start = st
-        while start >= PI2:
-            start -= PI2
+        while start >= pi2:
+            start -= pi2
         while start < 0.0:
-            start += PI2
+            start += pi2
         finish = self.desired_heading
-        while finish >= PI2:
-            finish -= PI2
+        while finish >= pi2:
+            finish -= pi2
         while finish < 0.0:
-            finish += PI2
+            finish += pi2
         sturn = finish - start
-        if sturn > PI:
-            sturn -= PI2
-        elif sturn < -PI:
-            sturn += PI2
-        lim = MAX_STEER * dt
+        if sturn > pi:
+            sturn -= pi2
+        elif sturn < -pi:
+            sturn += pi2
+        lim = max_steer * dt
         if sturn > lim:
             sturn = lim
         elif sturn < -lim:
             sturn = -lim
         nt = st + sturn
-        if nt != st or nt > PI2 or nt < 0.0 or not self._steer_synced:
+        if nt != st or nt > pi2 or nt < 0.0 or not self._steer_synced:
             self._sett_steer(nt)
             self._steer_synced = True
         # Velocity = Vec2(steer.x, steer.y).setr(base · desired); mv = Vec2(v).setr(|v|·dt).
@@ -195,14 +202,14 @@ class SocSmallBody(SocSmallSensors):
         y = self.y
         ppx = x + mvx
         ppy = y + mvy
-        if ppx + RADIUS > FIELD_X or ppx - RADIUS < -FIELD_X:
+        if ppx + radius > field_x or ppx - radius < -field_x:
             vx = 0.0
             vr = math.sqrt(vy * vy)
             if vr > 0.0:
                 vt = jm.atan2(vy, 0.0)
             mvx = 0.0
             ppx = x
-        if ppy + RADIUS > FIELD_Y or ppy - RADIUS < -FIELD_Y:
+        if ppy + radius > field_y or ppy - radius < -field_y:
             vy = 0.0
             vr = math.sqrt(vx * vx)
             if vr > 0.0:
@@ -223,12 +230,12 @@ class SocSmallBody(SocSmallSensors):
                 dy = o.y - ppy
                 d = math.sqrt(dx * dx + dy * dy)
                 r = o.radius
-                if d < r or d - r < RADIUS:
+                if d < r or d - r < radius:
                     ok = False
                     break
             if ok:
                 for o in self._others:
-                    if o.closest_dist(ppx, ppy) < RADIUS:
+                    if o.closest_dist(ppx, ppy) < radius:
                         ok = False
                         break
             if ok:
@@ -239,12 +246,12 @@ class SocSmallBody(SocSmallSensors):
             if o.centre_closest:  # the ball: closest point is its centre (inlined)
                 dx = o.x - ppx
                 dy = o.y - ppy
-                if not math.sqrt(dx * dx + dy * dy) < RADIUS:
+                if not math.sqrt(dx * dx + dy * dy) < radius:
                     continue
-            elif not o.closest_dist(ppx, ppy) < RADIUS:
+            elif not o.closest_dist(ppx, ppy) < radius:
                 continue
             c = o.closest_point(ppx, ppy)
-            c.setr(RADIUS - c.r)
+            c.setr(radius - c.r)
             v = Vec2.raw(vx, vy, vt, vr)
             v.sett(c.t)
             o.push(c, v)

@@ -18,13 +18,14 @@ cdef class SocSmallSensors(SimulatedObject):
     @cython.locals(x=double, y=double, r=double, v=Vec2)
     cpdef Vec2 _towards(self, double tx, double ty)
     cpdef get_ball(self, t=*)
-    @cython.locals(px=double, py=double, rng=double, out=list, o=SimulatedObject, ox=double,
-                   oy=double, dx=double, dy=double, dr=double, t=double, nr=double, cx=double,
-                   cy=double, v=Vec2)
+    @cython.locals(px=double, py=double, rng=double, radius=double, out=list, o=SimulatedObject,
+                   ox=double, oy=double, dx=double, dy=double, dr=double, t=double, nr=double,
+                   cx=double, cy=double, v=Vec2)
     cpdef list _surface_vectors(self, list robots)
     cpdef list get_teammates(self, t)
     cpdef list get_opponents(self, t)
-    @cython.locals(kt=double, kx=double, ky=double, dx=double, dy=double)
+    @cython.locals(radius=double, reach=double, kt=double, kx=double, ky=double, dx=double,
+                   dy=double)
     cpdef bint can_kick(self, t=*)
 
 @cython.locals(out=list, c=Vec2, v=Vec2)

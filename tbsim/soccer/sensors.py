@@ -91,6 +91,7 @@ class SocSmallSensors(SimulatedObject):
         px = self.x
         py = self.y
         rng = self.kin_range
+        radius = RADIUS
         out = []
         atan2 = jm.atan2
         sin = jm.sin
@@ -102,7 +103,7 @@ class SocSmallSensors(SimulatedObject):
             dy = oy - py
             dr = math.sqrt(dx * dx + dy * dy)
             t = atan2(dy, dx) if dr > 0.0 else atan2(oy, ox)
-            nr = 0.0 if dr < RADIUS else dr - RADIUS
+            nr = 0.0 if dr < radius else dr - radius
             if nr < rng:
                 # Vec2(nr·cos t, nr·sin t), built inline (this loop is on every team's hot path)
                 cy = nr * sin(t)
@@ -184,12 +185,14 @@ class SocSmallSensors(SimulatedObject):
             return False
         # k = Vec2(steer.x, steer.y).setr(RADIUS) + position; |ball − k| <= 0.02. Only lengths
         # and k's own angle are read, so the other angles are not computed.
+        radius = RADIUS
+        reach = KICKER_SPOT_RADIUS
         kt = jm.atan2(self.sy, self.sx)
-        ky = RADIUS * jm.sin(kt)
-        kx = RADIUS * jm.cos(kt)
+        ky = radius * jm.sin(kt)
+        kx = radius * jm.cos(kt)
         dx = ball.x - (kx + self.x)
         dy = ball.y - (ky + self.y)
-        return math.sqrt(dx * dx + dy * dy) <= KICKER_SPOT_RADIUS
+        return math.sqrt(dx * dx + dy * dy) <= reach
 
 
 def _copies(vectors: list[Vec2]) -> list[Vec2]:
