@@ -131,8 +131,12 @@ def test_version_names_the_build(pure: bool) -> None:
                          env={**os.environ, "TBSIM_PURE_PYTHON": "1" if pure else ""}, timeout=120, check=False)
     assert out.returncode == 0, out.stderr
     first = out.stdout.splitlines()[0]
-    want = "pure-Python build: TBSIM_PURE_PYTHON is set" if pure else tbsim.build()
-    assert first == f"tbsim {tbsim.__version__} ({want})"
+    if pure:
+        assert first == f"tbsim {tbsim.__version__} (pure-Python build: TBSIM_PURE_PYTHON is set)"
+    else:
+        assert "TBSIM_PURE_PYTHON is set" not in first
+        if not tbsim.pure_python_requested():  # else this process cannot name the unforced build
+            assert first == f"tbsim {tbsim.__version__} ({tbsim.build()})"
 
 
 def test_no_extension_in_the_checkout_is_older_than_its_sources() -> None:
