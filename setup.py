@@ -61,60 +61,22 @@ def write_parser_tables(folder: str, warn: Callable[[str], None]) -> None:
         warn(f"tbsim: writing the .dsc parser tables failed ({exc}); tbsim builds them per run")
 
 
-#: The modules Cython compiles (tbsim.COMPILED_MODULES lists the same; a test compares the two).
-#: Compiled together because they build each other's objects (typed classes are closed types).
-CYTHON_MODULES = [
-    "tbsim.geometry.vec2",
-    "tbsim.objects.base",
-    "tbsim.soccer.sensors",
-    "tbsim.soccer.robot",
-    "tbsim.soccer.ball",
-    "tbsim.controllers.clay.node",
-    "tbsim.controllers.clay.combinators",
-    "tbsim.controllers.clay.soccer",
-    "tbsim.controllers.soccer.aik_obstacles",
-    "tbsim.controllers.soccer.aikhomog",
-    "tbsim.controllers.soccer.basicteam",
-    # -- the learning path (issue 14): tile coding, traces, weight rows --
-    "tbsim.learning.grid",
-    "tbsim.learning.traces",
-    "tbsim.learning.rows",
-    "tbsim.controllers.learning.adapters",
-    # the game's per-step helpers and SchemaDemo (issue 14, per-step path)
-    "tbsim.geometry.units",
-    "tbsim.objects.robot",
-    "tbsim.controllers.soccer.jsemantics",
-    "tbsim.controllers.soccer.schemademo",
-    "tbsim.kernel.kernel",
-    # -- the learning scenarios' referees and controllers (issue 14, learning round 2):
-    #    untyped, so their per-step code runs without the interpreter --
-    "tbsim.scenarios.referee",
-    "tbsim.scenarios.interception",
-    "tbsim.scenarios.shooting",
-    "tbsim.controllers.learning.base",
-    "tbsim.controllers.learning.interceptor",
-    "tbsim.controllers.learning.shooter",
-    "tbsim.controllers.learning.goalie",
-    # -- the other stock teams (issue 14, the stock teams): untyped, so their per-step code
-    #    runs without the interpreter --
-    "tbsim.controllers.soccer.brianteam",
-    "tbsim.controllers.soccer.brispec",
-    "tbsim.controllers.soccer.cdteamhetero",
-    "tbsim.controllers.soccer.commteam",
-    "tbsim.controllers.soccer.daveheterog",
-    "tbsim.controllers.soccer.doogheterog",
-    "tbsim.controllers.soccer.dooghomog",
-    "tbsim.controllers.soccer.dteam",
-    "tbsim.controllers.soccer.femmebotsheterog",
-    "tbsim.controllers.soccer.gotoball",
-    "tbsim.controllers.soccer.junteamheterog",
-    "tbsim.controllers.soccer.kechze",
-    "tbsim.controllers.soccer.loneforwardteamhomog",
-    "tbsim.controllers.soccer.mattihetero",
-    "tbsim.controllers.soccer.permhomog",
-    "tbsim.controllers.soccer.schemanewhetero",
-    "tbsim.controllers.soccer.sibheterog",
-]
+def compiled_modules() -> list[str]:
+    """The modules Cython compiles: ``tbsim.COMPILED_MODULES``, read from ``tbsim/__init__.py``
+    without importing the package (one list, which the run-time build report also uses)."""
+    import ast
+
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tbsim", "__init__.py")
+    with open(path, encoding="utf-8") as f:
+        tree = ast.parse(f.read())
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and any(getattr(t, "id", "") == "COMPILED_MODULES"
+                                                for t in node.targets):
+            return list(ast.literal_eval(node.value))
+    raise RuntimeError("tbsim/__init__.py defines no COMPILED_MODULES")
+
+
+CYTHON_MODULES = compiled_modules()
 
 #: Where setup.cfg maps packages from (tbsim.controllers lives in controllers/ in the checkout).
 MAPPED = {"tbsim.controllers.": "controllers/"}

@@ -97,7 +97,8 @@ _map_checkout_folders(__path__[0])
 #: Set (to anything but empty or "0") to run every module interpreted, even where it was compiled.
 PURE_PYTHON_ENV = "TBSIM_PURE_PYTHON"
 
-#: The modules Cython compiles (setup.py's CYTHON_MODULES; a test compares the two lists).
+#: The modules Cython compiles (setup.py reads this list), all in one build because they build
+#: each other's objects (typed classes are closed types).
 COMPILED_MODULES = (
     "tbsim.geometry.vec2",
     "tbsim.objects.base",

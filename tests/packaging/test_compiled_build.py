@@ -1,7 +1,7 @@
 """The compiled build and its pure-Python twin: one module list, closed types kept sound.
 
 setup.py compiles ``tbsim.COMPILED_MODULES`` with Cython from the ``.py`` files, typed by the
-``.pxd`` files beside them. These tests hold the two lists together, check that the switch
+``.pxd`` files beside them (setup.py reads that list). These tests check that it does, check that the switch
 ``TBSIM_PURE_PYTHON`` really loads the sources, and guard the trap of typed fields: a class
 attribute named like a typed field (``radius = 0.1`` in a subclass body) would hide the field from
 Python while compiled code reads the field, so two builds would differ. No class may do that.
@@ -25,17 +25,19 @@ import tbsim
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _cython_modules_in_setup_py() -> list[str]:
+def _setup_py_module_list() -> list[str]:
+    """What setup.py's ``compiled_modules()`` returns, run alone (running setup.py would build)."""
     tree = ast.parse((ROOT / "setup.py").read_text(encoding="utf-8"))
-    for node in tree.body:
-        if isinstance(node, ast.Assign) and any(getattr(t, "id", "") == "CYTHON_MODULES" for t in node.targets):
-            return list(ast.literal_eval(node.value))
-    raise AssertionError("setup.py has no CYTHON_MODULES")
+    reader = [n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == "compiled_modules"]
+    assert reader, "setup.py has no compiled_modules()"
+    namespace = {"os": os, "__file__": str(ROOT / "setup.py")}
+    exec(compile(ast.Module(body=reader, type_ignores=[]), "setup.py", "exec"), namespace)
+    return namespace["compiled_modules"]()
 
 
 @pytest.mark.skipif(not (ROOT / "setup.py").is_file(), reason="needs the checkout's setup.py")
 def test_setup_py_compiles_exactly_the_listed_modules() -> None:
-    assert _cython_modules_in_setup_py() == list(tbsim.COMPILED_MODULES)
+    assert _setup_py_module_list() == list(tbsim.COMPILED_MODULES)
 
 
 def test_every_compiled_module_has_its_declarations_beside_it() -> None:
