@@ -70,33 +70,14 @@ class SparseTraces:
     def set_many(self, flats: Iterable[int], value: float) -> None:
         """Replacing traces: ``z[f] = value`` for every ``f``."""
         stored = value / self._scale
-        if COMPILED and type(flats) is list:
-            while self._n + len(flats) > self._idx.size:
-                self._grow()
-            self._n = self._buffers.set_slots(self._pos, self._n, flats, stored)
-        else:
-            self._set_many(flats, stored)
+        if type(flats) is not list:
+            flats = list(flats)
+        while self._n + len(flats) > self._idx.size:  # room for every flat, new or not
+            self._grow()
+        self._n = self._buffers.set_slots(self._pos, self._n, flats, stored)
         a = abs(stored)
         if a < self._low:
             self._low = a
-
-    def _set_many(self, flats: Iterable[int], stored: float) -> None:
-        pos, idx, val = self._pos, self._idx, self._val
-        n = self._n
-        for f in flats:
-            slot = pos.get(f)
-            if slot is None:
-                if n == idx.size:
-                    self._n = n
-                    self._grow()
-                    idx, val = self._idx, self._val
-                idx[n] = f
-                val[n] = stored
-                pos[f] = n
-                n += 1
-            else:
-                val[slot] = stored
-        self._n = n
 
     def _grow(self) -> None:
         n = self._idx.size
@@ -303,7 +284,8 @@ class TraceBuffers:
         self.w = np.zeros(1)
 
     def set_slots(self, pos: dict[int, int], n: int, flats: list[int], stored: float) -> int:
-        """:meth:`SparseTraces._set_many` with room for every flat; returns the new n."""
+        """``z[f] = stored`` in the slots (room for every flat is made by the caller); returns
+        the new n."""
         idx = self.idx
         val = self.val
         for f in flats:
