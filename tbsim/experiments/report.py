@@ -151,6 +151,15 @@ def _sensitivity_markdown(grids: dict[str, Any], curves: dict[str, Any],
     return L
 
 
+def _curve_markdown(name: str, curve: dict[str, Any], plots: bool, heading: str) -> list[str]:
+    """A figure's section: heading, where its data and plot are, and its series table."""
+    L = [f"{heading} {curve['title']}", "",
+         f"Data: `{name}.csv`" + (f", plot `{name}.png`." if plots else "."), ""]
+    if plots:
+        L += [f"![{name}]({name}.png)", ""]
+    return L + _series_markdown(curve["summaries"], curve["tail"]) + [""]
+
+
 def _series_markdown(sums: list[SeriesSummary], tail: int) -> list[str]:
     out = [f"| series | runs | mean return (all episodes) | mean return (last {tail}) | "
            f"success (last {tail}) | steps/episode | roughness |",
@@ -209,11 +218,7 @@ def write_report(path: str, *, profile: Profile, command: str, n_runs: int, n_ep
     paper_curves = {n: c for n, c in curves.items() if not n.startswith(("sens_", "ext_"))}
     ext_curves = {n: c for n, c in curves.items() if n.startswith("ext_")}
     for name, c in paper_curves.items():
-        L += [f"## {c['title']}", "",
-              f"Data: `{name}.csv`" + (f", plot `{name}.png`." if plots else "."), ""]
-        if plots:
-            L += [f"![{name}]({name}.png)", ""]
-        L += _series_markdown(c["summaries"], c["tail"]) + [""]
+        L += _curve_markdown(name, c, plots, "##")
     L += ["## The paper's claims against our numbers", ""]
     counts: dict[str, int] = {}
     for cl in claims:
@@ -229,12 +234,7 @@ def write_report(path: str, *, profile: Profile, command: str, n_runs: int, n_ep
               "paper does not test; their α is Sarsa(λ)'s best (0.007), not tuned for them. The "
               "verdicts below are our findings, not the paper's claims.", ""]
         for name, c in ext_curves.items():
-            L += [f"### {c['title']}", "",
-                  f"Data: `{name}.csv`" + (f", plot `{name}.png`." if plots else "."), ""]
-            if plots:
-                L += [f"![{name}]({name}.png)", ""]
-            L += _series_markdown(c["summaries"], c["tail"]) + [""]
-            L += _claims_markdown(c["claims"]) + [""]
+            L += _curve_markdown(name, c, plots, "###") + _claims_markdown(c["claims"]) + [""]
     L += _sensitivity_markdown(grids, curves, choices)
     if not plots:
         L += ["*No PNG plots: matplotlib is not installed (`pip install \"tbsim[plot]\"`); the CSV "
