@@ -24,7 +24,6 @@ import argparse
 import json
 import os
 import re
-import resource
 import shutil
 import statistics
 import subprocess
@@ -33,17 +32,10 @@ import tempfile
 import time
 from pathlib import Path
 
+from bench_builds import IDLE, JAVA, timed  # the same idle team and process timer
+
 ROOT = Path(__file__).resolve().parents[1]
-JAVA_IDLE = 0.94
-IDLE = '''from tbsim.kernel.control import OK, ControlSystem
-
-
-class Idle(ControlSystem):
-    robot_kind = "SocSmall"
-
-    def step(self):
-        return OK
-'''
+JAVA_IDLE = JAVA["idle"]
 PHASES = '''
 import json, sys, time
 t0 = time.perf_counter()
@@ -62,18 +54,6 @@ t4 = time.perf_counter()
 print(json.dumps({"import": t1 - t0, "parse": t2 - t1, "registry": t3 - t2, "game 50 ms": t4 - t3,
                   "numpy": "numpy" in sys.modules}))
 '''
-
-
-def timed(cmd: list[str], env: dict[str, str]) -> tuple[float, float]:
-    """Wall seconds and CPU seconds (user + system) of one process."""
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    t = time.perf_counter()
-    out = subprocess.run(cmd, capture_output=True, env=env, check=False)
-    seconds = time.perf_counter() - t
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    if out.returncode:
-        sys.exit(f"failed: {' '.join(cmd)}\n{out.stderr.decode()[-400:]}")
-    return seconds, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def main() -> None:
