@@ -43,7 +43,7 @@ cdef class v_StaticWeightedSum_va(CachedVectorNode):
     cdef public list embedded, weights
     @cython.locals(last=Vec2, heading=double, ly=double, lx=double, nonzero=bint, nx=double,
                    ny=double, node=Node, tmp=Vec2, k=double, tt=double, ty=double, tx=double,
-                   weight=double)
+                   weight=double, embedded=list, weights=list, i=Py_ssize_t)
     cpdef update(self, t)
 
 cdef class v_Select_vai(CachedVectorNode):

@@ -277,9 +277,13 @@ class v_StaticWeightedSum_va(CachedVectorNode):
         lx = 0.0 * cos(heading)
         nonzero = False
         nx = ny = 0.0
-        for node, weight in zip(self.embedded, self.weights):
+        embedded = self.embedded
+        weights = self.weights
+        for i in range(min(len(embedded), len(weights))):  # zip, as C when compiled
+            node = embedded[i]
             if node is None:
                 break
+            weight = weights[i]
             tmp = node.value(t)
             # tmp.setr(tmp.r × weight), written out (a child may hand out a stored vector)
             k = tmp.r = tmp.r * weight

@@ -19,8 +19,9 @@ cpdef merge_into(Obstacle o, Obstacle other)
 cpdef list_add(list obstacles, Obstacle o)
 @cython.locals(cp=double, d=double, outside=bint, t1=double, t2=double, x1=double, y1=double,
                x2=double, y2=double, px=double, py=double, sx=double, sy=double, h1=double,
-               h2=double)
+               h2=double, wide=double, pi=double, o=Obstacle)
 cpdef Obstacle new_obstacle(Vec2 g, Vec2 p)
 @cython.locals(obstacles=list, gx=double, gy=double, gr=double, near_r=double, q=Vec2, p=Vec2,
-               pr=double, dx=double, dy=double, heading=double, first=Obstacle)
+               pr=double, dx=double, dy=double, heading=double, first=Obstacle, radius=double,
+               near=double)
 cpdef tuple free_direction(Vec2 goal, double rng, list opponents, list mates)

@@ -128,13 +128,15 @@ def new_obstacle(g: Vec2, p: Vec2) -> Obstacle:
     atan2 = jm.atan2
     cp = g.x * p.y - g.y * p.x
     d = CLEARANCE
+    wide = WIDE
+    pi = PI
     outside = p.r > d
     if cp >= 0.0:
-        t1 = g.t - _HALF_PI if outside else p.t - WIDE
-        t2 = g.t + PI if outside else p.t + WIDE
+        t1 = g.t - _HALF_PI if outside else p.t - wide
+        t2 = g.t + pi if outside else p.t + wide
     else:
-        t1 = g.t + _HALF_PI if outside else p.t + WIDE
-        t2 = g.t + PI if outside else p.t - WIDE
+        t1 = g.t + _HALF_PI if outside else p.t + wide
+        t2 = g.t + pi if outside else p.t - wide
     x1 = d * cos(t1)
     y1 = d * sin(t1)
     x2 = d * cos(t2)
@@ -151,9 +153,14 @@ def new_obstacle(g: Vec2, p: Vec2) -> Obstacle:
     else:
         h1 = atan2(y1, x1)
         h2 = atan2(y2, x2)
+    o = Obstacle.__new__(Obstacle)  # fields set directly: a C allocation when compiled
     if cp >= 0.0:
-        return Obstacle(h2, h1)
-    return Obstacle(h1, h2)
+        o.left = h2
+        o.right = h1
+    else:
+        o.left = h1
+        o.right = h2
+    return o
 
 
 def free_direction(
@@ -168,16 +175,18 @@ def free_direction(
     setr(r + 0.06); that is done only for the players the distance tests need it for.
     """
     obstacles: list[Obstacle] = []
+    radius = RADIUS  # the constants as locals: C doubles when compiled
+    near = NEAR
     gx = goal.x
     gy = goal.y
     gr = goal.r
-    near_r = gr + RADIUS
+    near_r = gr + radius
     for q in opponents:
-        pr = q.r + RADIUS
-        if pr < NEAR or (pr < rng and pr < near_r):
+        pr = q.r + radius
+        if pr < near or (pr < rng and pr < near_r):
             p = q.clone()
             p.setr(pr)
-            if pr < NEAR:
+            if pr < near:
                 list_add(obstacles, new_obstacle(goal, p))
             else:
                 dx = gx - p.x
@@ -186,7 +195,7 @@ def free_direction(
                     list_add(obstacles, new_obstacle(goal, p))
     for p in mates:
         pr = p.r
-        if pr < NEAR:
+        if pr < near:
             list_add(obstacles, new_obstacle(goal, p))
         elif pr < rng and pr < near_r:
             dx = gx - p.x
