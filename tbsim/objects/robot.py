@@ -59,13 +59,7 @@ class RobotCommon:
     def set_speed(self, t: int, speed: float) -> None:
         """Speed as a fraction of the base speed, clipped to [0, 1] (no reverse). NaN is refused
         (ValueError): TeamBots lets it through and the robot leaves the field silently."""
-        if speed > 1.0:
-            speed = 1.0
-        elif speed < 0.0:
-            speed = 0.0
-        elif speed != speed:
-            raise ValueError("speed NaN: a robot cannot move at a speed that is not a number")
-        self.desired_speed = speed
+        self.desired_speed = clip_speed(speed)
 
     def set_base_speed(self, speed: float) -> None:
         """Base speed in m/s, clipped to [0, the robot's MAX_TRANSLATION]."""
@@ -102,3 +96,14 @@ class RobotCommon:
 
     def receive(self, message: Message) -> None:
         self.transceiver.receive(message)  # type: ignore[attr-defined]
+
+
+def clip_speed(speed: float) -> float:
+    """``set_speed``'s rule: clipped to [0, 1]; NaN refused (ValueError)."""
+    if speed > 1.0:
+        return 1.0
+    if speed < 0.0:
+        return 0.0
+    if speed != speed:
+        raise ValueError("speed NaN: a robot cannot move at a speed that is not a number")
+    return speed

@@ -13,7 +13,7 @@ cdef class GolfBallCore(SimulatedObject):
     cdef public int state
     cdef public object west_score, east_score, pushes, rando
     cdef public double shotclock, avg
-    cdef public list goals, _obstacles
+    cdef public list goals, _obstacles, _circular
 
     cpdef bint play_ball(self)
     cpdef bint west_kick_off(self)
@@ -21,18 +21,19 @@ cdef class GolfBallCore(SimulatedObject):
     @cython.locals(vx=double, vy=double)
     cpdef push(self, Vec2 d, Vec2 v)
     @cython.locals(x=double, y=double)
-    cpdef _add_position(self, double dx, double dy)
+    cdef _add_position(self, double dx, double dy)
     @cython.locals(r=double)
-    cpdef _set_velocity_angle(self, double t)
+    cdef _set_velocity_angle(self, double t)
     @cython.locals(pt=double)
-    cpdef _reset_to_centre(self)
+    cdef _reset_to_centre(self)
     @cython.locals(lx=double, ly=double, dt=double, vx=double, vy=double, mvx=double, mvy=double,
                    mt=double, mr=double, R=double, ppx=double, ppy=double, o=SimulatedObject,
-                   dx=double, dy=double, n=double, speed=double, x=double)
+                   dx=double, dy=double, n=double, speed=double, x=double, obstacles=list,
+                   circular=list, i=Py_ssize_t)
     cpdef step(self, dt_ms, world)
     @cython.locals(vt=double)
-    cpdef _set_speed(self, double speed)
+    cdef _set_speed(self, double speed)
     @cython.locals(vy=double, r=double)
     cpdef _set_vx(self, double a)
     @cython.locals(vx=double, r=double)
-    cpdef _set_vy(self, double a)
+    cdef _set_vy(self, double a)

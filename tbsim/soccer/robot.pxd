@@ -6,25 +6,29 @@ cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2
 from tbsim.objects.base cimport SimulatedObject
 from tbsim.soccer.sensors cimport SocSmallSensors
+from tbsim.objects.robot cimport clip_speed
 
 cpdef bint _zero_move_changes_bits(double x, double mvx, double y, double mvy)
+@cython.locals(v=Vec2)
+cpdef Vec2 _vector(double x, double y)
 
 cdef class SocSmallBody(SocSmallSensors):
-    cdef public object num, time
+    cdef public object num, time, display_string
     cdef public double desired_heading, desired_speed, base_speed
     cdef public double vx, vy, vt, vr
     cdef public long long _steer_version, _vkey_version, _vkey_dt
     cdef public double _vkey_speed
     cdef double _cvx, _cvy, _cvt, _cvr, _cmvx, _cmvy
     cdef public bint _steer_synced
-    cdef public list _circles, _others, _pushables
+    cdef public list _circles, _others, _pushables, _centre_closest
 
     @cython.locals(t=double, r=double)
-    cpdef _sett_steer(self, double t)
+    cdef _sett_steer(self, double t)
     @cython.locals(dt=double, st=double, start=double, finish=double, sturn=double, lim=double,
                    nt=double, s=double, vx=double, vy=double, vt=double, vr=double, mvx=double,
                    mvy=double, mt=double, mr=double, x=double, y=double, ppx=double, ppy=double,
                    ok=bint, o=SimulatedObject, dx=double, dy=double, d=double, r=double,
                    sx=double, sy=double, pi=double, pi2=double, max_steer=double, radius=double,
-                   field_x=double, field_y=double)
+                   field_x=double, field_y=double, pushables=list, centre_closest=list,
+                   i=Py_ssize_t)
     cpdef step(self, dt_ms, world)

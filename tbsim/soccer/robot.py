@@ -22,7 +22,7 @@ from tbsim.communication import Transceiver
 from tbsim.geometry.units import PI, PI2, clip_heading
 from tbsim.geometry.vec2 import Vec2
 from tbsim.objects.base import CircularBody
-from tbsim.objects.robot import RobotCommon
+from tbsim.objects.robot import RobotCommon, clip_speed
 from tbsim.soccer.ball import PLAY
 from tbsim.soccer.field import FIELD_X, FIELD_Y, GOAL_X
 from tbsim.soccer.sensors import KICKER_SPOT_RADIUS, RADIUS, SocSmallSensors
@@ -44,6 +44,16 @@ def _zero_move_changes_bits(x: float, mvx: float, y: float, mvy: float) -> bool:
     return (x == 0.0 and math.copysign(1.0, x) != math.copysign(1.0, x + mvx)) or (
         y == 0.0 and math.copysign(1.0, y) != math.copysign(1.0, y + mvy)
     )
+
+
+def _vector(x: float, y: float) -> Vec2:
+    """``Vec2(x, y)``, the same four fields, built without a Python call when compiled."""
+    v = Vec2.__new__(Vec2)
+    v.x = x
+    v.y = y
+    v.t = jm.atan2(y, x)
+    v.r = math.sqrt(x * x + y * y)
+    return v
 
 
 class SocSmallBody(SocSmallSensors):
@@ -109,6 +119,8 @@ class SocSmallBody(SocSmallSensors):
         self._circles = [o for o in self._obstacles if getattr(o, "circular", False)]
         self._others = [o for o in self._obstacles if not getattr(o, "circular", False)]
         self._pushables = [o for o in world.objects if o.is_pushable and o is not self]
+        #: each pushable's ``centre_closest`` flag, read once here rather than on every step
+        self._centre_closest = [bool(getattr(o, "centre_closest", False)) for o in self._pushables]
         robots = [o for o in world.objects if o.is_robot]
         team = [r for r in robots if r.vision_class == self.vision_class]
         self._player_number = self.id % len(team) if team else 0
@@ -242,8 +254,11 @@ class SocSmallBody(SocSmallSensors):
                 self.x = ppx
                 self.y = ppy
         # Push what is in reach of the tentative position (for the ball: its centre).
-        for o in self._pushables:
-            if o.centre_closest:  # the ball: closest point is its centre (inlined)
+        pushables = self._pushables
+        centre_closest = self._centre_closest
+        for i in range(len(pushables)):
+            o = pushables[i]
+            if centre_closest[i]:  # the ball: closest point is its centre (inlined)
                 dx = o.x - ppx
                 dy = o.y - ppy
                 if not math.sqrt(dx * dx + dy * dy) < radius:
@@ -264,6 +279,24 @@ class SocSmallBody(SocSmallSensors):
             self.y = sy
             self._aim_steer_at_goal()
             self._steer_synced = False
+
+    # -- RobotCommon's accessors that teams call every step, over this type's C fields ----------
+    # SocSmallSim takes these in place of the mixin's (same behaviour, no attribute lookups).
+    def get_time(self) -> int:
+        """Milliseconds of simulated time since this robot was created (0 in the first step)."""
+        return self.time  # type: ignore[no-any-return]
+
+    def get_position(self, t: int = -1) -> Vec2:
+        """Absolute position (a new vector)."""
+        return _vector(self.x, self.y)
+
+    def set_display_string(self, s: str) -> None:
+        """Text shown next to the robot when view_robot_state is on."""
+        self.display_string = s
+
+    def set_speed(self, t: int, speed: float) -> None:
+        """Speed as a fraction of the base speed, clipped to [0, 1] (no reverse); NaN refused."""
+        self.desired_speed = clip_speed(speed)
 
     # -- actuators -------------------------------------------------------------------------
     def set_steer_heading(self, t: int, heading: float) -> None:
@@ -313,6 +346,12 @@ class SocSmallSim(RobotCommon, CircularBody, SocSmallBody):
 
     #: reads no dictionary / --set option (see tbsim.plugins.options)
     declared_options = ()
+
+    # the accessors over SocSmallBody's C fields win over RobotCommon's generic ones
+    get_time = SocSmallBody.get_time
+    get_position = SocSmallBody.get_position
+    set_display_string = SocSmallBody.set_display_string
+    set_speed = SocSmallBody.set_speed
 
     is_obstacle = True
     is_robot = True

@@ -5,6 +5,7 @@ cimport cython
 cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2
 from tbsim.objects.base cimport SimulatedObject
+from tbsim.soccer.ball cimport GolfBallCore
 
 cdef class SocSmallSensors(SimulatedObject):
     cdef public object ball
@@ -16,16 +17,19 @@ cdef class SocSmallSensors(SimulatedObject):
     cdef public list _mates, _opps, _obst, _mate_robots, _opp_robots, _obstacles
 
     @cython.locals(x=double, y=double, r=double, v=Vec2)
-    cpdef Vec2 _towards(self, double tx, double ty)
+    cdef Vec2 _towards(self, double tx, double ty)
+    @cython.locals(ball=SimulatedObject)
     cpdef get_ball(self, t=*)
     @cython.locals(px=double, py=double, rng=double, radius=double, out=list, o=SimulatedObject,
                    ox=double, oy=double, dx=double, dy=double, dr=double, t=double, nr=double,
                    cx=double, cy=double, v=Vec2)
-    cpdef list _surface_vectors(self, list robots)
+    cdef list _surface_vectors(self, list robots)
     cpdef list get_teammates(self, t)
     cpdef list get_opponents(self, t)
+    @cython.locals(ball=GolfBallCore)
+    cpdef get_just_scored(self, t)
     @cython.locals(radius=double, reach=double, kt=double, kx=double, ky=double, dx=double,
-                   dy=double)
+                   dy=double, ball=SimulatedObject)
     cpdef bint can_kick(self, t=*)
 
 @cython.locals(out=list, c=Vec2, v=Vec2)
