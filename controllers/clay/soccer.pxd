@@ -17,5 +17,5 @@ cdef class v_SweetSpot_r(VectorNode):
 
 cdef class b_BehindBall_r(BooleanNode):
     cdef public object robot, lasttime, val
-    @cython.locals(bx=double, gx=double)
+    @cython.locals(bx=double, gx=double, ball=Vec2, goal=Vec2)
     cpdef value(self, t)

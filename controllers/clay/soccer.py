@@ -148,8 +148,10 @@ class b_BehindBall_r(BooleanNode):
             if t != -1:
                 self.lasttime = t
             robot = self.robot
-            bx = robot.get_ball(t).x
-            gx = robot.get_opponents_goal(t).x
+            ball = robot.get_ball(t)
+            goal = robot.get_opponents_goal(t)
+            bx = ball.x
+            gx = goal.x
             self.val = ((bx < 0 and gx < 0) or (bx > 0 and gx > 0)) and abs(bx) >= _BEHIND_MARGIN
         return self.val
 

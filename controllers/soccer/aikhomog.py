@@ -25,6 +25,7 @@ never changes the world in between). Only the last display text of a step is bui
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from tbsim import jmath as jm
 from tbsim.geometry.units import PI, PI2
@@ -94,52 +95,57 @@ class AIKHomoG(ControlSystem):
 
     # -- step ----------------------------------------------------------------------------------
     def step(self) -> int:
-        robot = self.robot
-        ts = robot.get_time()
-        ball = robot.get_ball(ts)
-        mates = robot.get_teammates(ts)
-        _to_centres(mates)
+        return _step(self.robot, self.side < 0, self.goalie_x, self.offpos1, self.offpos2,
+                     self.forward_angle)
 
-        if not _is_handler(self.side < 0, ball, mates):
-            pos = robot.get_position(ts)
-            fx, fy = _force(pos.x, pos.y, self.goalie_x, self.side < 0, self.offpos1, self.offpos2,
-                            ball, mates)
-            if math.sqrt(fx * fx + fy * fy) < FORCE_LIMIT:
-                robot.set_steer_heading(ts, ball.t)
-                robot.set_speed(ts, 0.0)
-                robot.set_display_string("tracking ball")
-            else:
-                f = Vec2(fx, fy)
-                heading, _ = free_direction(f, 0.3, robot.get_opponents(ts), mates)
-                robot.set_steer_heading(ts, heading)
-                robot.set_speed(ts, 0.5)
-                robot.set_display_string(
-                    f"force: {java_int(100.0 * f.r)}, {rad_to_deg_int(f.t)}"
-                )
-            return OK
 
-        opponents = robot.get_opponents(ts)
-        oppgoal = robot.get_opponents_goal(ts)
-        fgd = oppgoal.clone()
-        heading, obstacles = free_direction(oppgoal, oppgoal.r, opponents, mates)
-        shown = (oppgoal.t, obstacles, heading)
-        fgd.sett(heading)
-        aim = oppgoal if angle_a(fgd.t, self.forward_angle) > PI / 6.0 else fgd
-        if not robot.can_kick(ts):
-            target = kick_position(ball, aim)
-            heading, obstacles = free_direction(target, 0.3, opponents, mates)
-            shown = (target.t, obstacles, heading)
-            robot.set_steer_heading(ts, heading)
-            robot.set_speed(ts, 1.0)
+def _step(robot: Any, west: bool, goalie_x: float, offpos1: Vec2, offpos2: Vec2,
+          forward_angle: float) -> int:
+    """AIKHomoG.step (a function, so that the compiled build types its vectors)."""
+    ts = robot.get_time()
+    ball = robot.get_ball(ts)
+    mates = robot.get_teammates(ts)
+    _to_centres(mates)
+
+    if not _is_handler(west, ball, mates):
+        pos = robot.get_position(ts)
+        fx, fy = _force(pos.x, pos.y, goalie_x, west, offpos1, offpos2, ball, mates)
+        if math.sqrt(fx * fx + fy * fy) < FORCE_LIMIT:
+            robot.set_steer_heading(ts, ball.t)
+            robot.set_speed(ts, 0.0)
+            robot.set_display_string("tracking ball")
         else:
-            if angle_a(fgd.t, ball.t) > PI / 12:
-                robot.set_steer_heading(ts, -fgd.t)
-            else:
-                robot.set_steer_heading(ts, kick_position(ball, fgd).t)
-                robot.kick(ts)
-            robot.set_speed(ts, 1.0)
-        robot.set_display_string(_free_direction_text(*shown))
+            f = Vec2(fx, fy)
+            heading, _ = free_direction(f, 0.3, robot.get_opponents(ts), mates)
+            robot.set_steer_heading(ts, heading)
+            robot.set_speed(ts, 0.5)
+            robot.set_display_string(
+                f"force: {java_int(100.0 * f.r)}, {rad_to_deg_int(f.t)}"
+            )
         return OK
+
+    opponents = robot.get_opponents(ts)
+    oppgoal = robot.get_opponents_goal(ts)
+    fgd = oppgoal.clone()
+    heading, obstacles = free_direction(oppgoal, oppgoal.r, opponents, mates)
+    shown_t = oppgoal.t
+    fgd.sett(heading)
+    aim = oppgoal if angle_a(fgd.t, forward_angle) > PI / 6.0 else fgd
+    if not robot.can_kick(ts):
+        target = kick_position(ball, aim)
+        heading, obstacles = free_direction(target, 0.3, opponents, mates)
+        shown_t = target.t
+        robot.set_steer_heading(ts, heading)
+        robot.set_speed(ts, 1.0)
+    else:
+        if angle_a(fgd.t, ball.t) > PI / 12:
+            robot.set_steer_heading(ts, -fgd.t)
+        else:
+            robot.set_steer_heading(ts, kick_position(ball, fgd).t)
+            robot.kick(ts)
+        robot.set_speed(ts, 1.0)
+    robot.set_display_string(_free_direction_text(shown_t, obstacles, heading))
+    return OK
 
 
 def _to_centres(mates: list[Vec2]) -> None:

@@ -1,2 +1,8 @@
-# The compiled build of schemademo.py: SchemaDemo stays a plain Python ControlSystem subclass,
-# compiled without static types, so its per-step code runs without the bytecode interpreter.
+# Static types for the compiled build of schemademo.py: SchemaDemo stays a plain Python
+# ControlSystem subclass; its step's body, a function, calls the Clay nodes as C methods.
+cimport cython
+from tbsim.geometry.vec2 cimport Vec2
+from tbsim.controllers.clay.node cimport Node
+
+@cython.locals(res=Vec2)
+cpdef int _step(object robot, Node steering, Node can_kick, Node state, bint is_goalie) except? -1

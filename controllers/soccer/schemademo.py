@@ -18,6 +18,7 @@ all five robots head East at full speed (kept on purpose: it is what the origina
 from __future__ import annotations
 
 import logging
+from typing import Any
 
 from tbsim.controllers.clay import (
     b_BehindBall_r,
@@ -35,6 +36,7 @@ from tbsim.controllers.clay import (
     va_Opponents_r,
     va_Teammates_r,
 )
+from tbsim.controllers.clay.node import Node
 from tbsim.controllers.forage.common import weighted_sum
 from tbsim.kernel.control import OK, ControlSystem
 
@@ -93,21 +95,25 @@ class SchemaDemo(ControlSystem):
         self.state = state
 
     def step(self) -> int:
-        robot = self.robot
-        ts = robot.get_time()
-        res = self.steering.value(ts)
-        if res.r > 1.0:
-            res.setr(1.0)
-        kick = self.can_kick.value(ts)
-        robot.set_steer_heading(ts, res.t)
-        robot.set_speed(ts, res.r)
-        if kick:
-            robot.kick(ts)
-        if self.state.value(ts) == 0:
-            robot.set_display_string(_BEHIND_TEXT)
-        else:
-            robot.set_display_string(_GOALIE_TEXT if self.is_goalie else _FIELD_TEXT)
-        scored = robot.get_just_scored(ts)
-        if scored != 0:
-            log.info("score: %d", scored)
-        return OK
+        return _step(self.robot, self.steering, self.can_kick, self.state, self.is_goalie)
+
+
+def _step(robot: Any, steering: Node, can_kick: Node, state: Node, is_goalie: bool) -> int:
+    """SchemaDemo.step (a function, so that the compiled build types the nodes and the result)."""
+    ts = robot.get_time()
+    res = steering.value(ts)
+    if res.r > 1.0:
+        res.setr(1.0)
+    kick = can_kick.value(ts)
+    robot.set_steer_heading(ts, res.t)
+    robot.set_speed(ts, res.r)
+    if kick:
+        robot.kick(ts)
+    if state.value(ts) == 0:
+        robot.set_display_string(_BEHIND_TEXT)
+    else:
+        robot.set_display_string(_GOALIE_TEXT if is_goalie else _FIELD_TEXT)
+    scored = robot.get_just_scored(ts)
+    if scored != 0:
+        log.info("score: %d", scored)
+    return OK
