@@ -4,6 +4,7 @@ cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_
 cimport cython
 cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2
+from tbsim.controllers.soccer.jsemantics cimport rad_to_deg_int
 
 cdef double _HALF_PI
 
@@ -25,3 +26,5 @@ cpdef Obstacle new_obstacle(Vec2 g, Vec2 p)
                pr=double, dx=double, dy=double, heading=double, first=Obstacle, radius=double,
                near=double)
 cpdef tuple free_direction(Vec2 goal, double rng, list opponents, list mates)
+@cython.locals(parts=list, o=Obstacle)
+cpdef str obstacle_list_text(list obstacles)

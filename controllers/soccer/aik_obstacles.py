@@ -217,5 +217,7 @@ def free_direction(
 
 def obstacle_list_text(obstacles: list[Obstacle]) -> str:
     """The display form of an obstacle list: {[left,right] [left,right] ...} in degrees."""
-    inner = " ".join(f"[{rad_to_deg_int(o.left)},{rad_to_deg_int(o.right)}]" for o in obstacles)
-    return "{" + inner + "}"
+    parts = []  # a loop, not a generator expression: no generator object per step when compiled
+    for o in obstacles:
+        parts.append(f"[{rad_to_deg_int(o.left)},{rad_to_deg_int(o.right)}]")
+    return "{" + " ".join(parts) + "}"

@@ -86,4 +86,5 @@ def java_min(a: float, b: float) -> float:
 
 def rad_to_deg_int(a: float) -> int:
     """A heading in whole degrees for display strings: ``(int)((180.0 × a) / π)``."""
-    return java_int((180.0 * a) / PI)
+    pi = PI  # a C double when compiled
+    return java_int((180.0 * a) / pi)

@@ -67,12 +67,14 @@ def _reduce_positive(a: float, period: float, bound: float, sign: str) -> float:
 
 def clip_rad(a: float) -> float:
     """Normalise to [0, 2π) by repeated ±2π (the result can be exactly 2π; NaN passes)."""
-    if not -REDUCE_FROM < a < REDUCE_FROM:
-        a = reduce_loop(a, PI2, REDUCE_FROM)
-    while a >= PI2:
-        a -= PI2
+    pi2 = PI2  # the constants as locals: C doubles when compiled
+    bound = REDUCE_FROM
+    if not -bound < a < bound:
+        a = reduce_loop(a, pi2, bound)
+    while a >= pi2:
+        a -= pi2
     while a < 0.0:
-        a += PI2
+        a += pi2
     return a
 
 
@@ -97,23 +99,26 @@ def clip_deg(d: float) -> float:
 
 def best_turn_rad(start: float, finish: float) -> float:
     """The signed smallest turn from ``start`` to ``finish``, in [−π, π]."""
-    if not -REDUCE_FROM < start < REDUCE_FROM:
-        start = reduce_loop(start, PI2, REDUCE_FROM)
-    if not -REDUCE_FROM < finish < REDUCE_FROM:
-        finish = reduce_loop(finish, PI2, REDUCE_FROM)
-    while start >= PI2:
-        start -= PI2
+    pi = PI  # the constants as locals: C doubles when compiled
+    pi2 = PI2
+    bound = REDUCE_FROM
+    if not -bound < start < bound:
+        start = reduce_loop(start, pi2, bound)
+    if not -bound < finish < bound:
+        finish = reduce_loop(finish, pi2, bound)
+    while start >= pi2:
+        start -= pi2
     while start < 0.0:
-        start += PI2
-    while finish >= PI2:
-        finish -= PI2
+        start += pi2
+    while finish >= pi2:
+        finish -= pi2
     while finish < 0.0:
-        finish += PI2
+        finish += pi2
     rot = finish - start
-    if rot > PI:
-        rot -= PI2
-    elif rot < -PI:
-        rot += PI2
+    if rot > pi:
+        rot -= pi2
+    elif rot < -pi:
+        rot += pi2
     return rot
 
 

@@ -7,6 +7,7 @@ from tbsim.geometry.vec2 cimport Vec2
 from tbsim.objects.base cimport SimulatedObject
 from tbsim.soccer.sensors cimport SocSmallSensors
 from tbsim.objects.robot cimport clip_speed
+from tbsim.geometry.units cimport clip_heading
 
 cpdef bint _zero_move_changes_bits(double x, double mvx, double y, double mvy)
 @cython.locals(v=Vec2)
