@@ -17,7 +17,6 @@ import sys
 import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
-from types import TracebackType
 
 from tbsim.errors import TbsimError
 
@@ -69,7 +68,7 @@ def wall_limit(seconds: float | None) -> Iterator[None]:
     try:
         yield
     except WallLimitExceeded as exc:
-        raise WallLimitError(f"the run went past --wall-limit {seconds:g} s{_where(exc.__traceback__)}") from None
+        raise WallLimitError(f"the run went past --wall-limit {seconds:g} s{_where(exc)}") from None
     finally:
         done.set()
         if previous is not None:
@@ -77,19 +76,13 @@ def wall_limit(seconds: float | None) -> Iterator[None]:
             signal.signal(signal.SIGALRM, previous)
 
 
-def _where(tb: TracebackType | None) -> str:
+def _where(exc: BaseException) -> str:
     """Where the stop happened: the kernel's step and the control system it was calling."""
-    kernel_frame = None
-    while tb is not None:
-        frame = tb.tb_frame
-        if frame.f_code.co_name == "run_trial" and "steps" in frame.f_locals:
-            kernel_frame = frame
-        tb = tb.tb_next
-    if kernel_frame is None:
+    position = getattr(exc, "tbsim_position", None)  # set by Kernel.run_trial
+    if position is None:
         return ""
-    local = kernel_frame.f_locals
-    text = f" at step {local.get('steps')} (t = {local.get('t')} ms)"
-    c = local.get("c")
+    text = f" at step {position.steps} (t = {position.sim_time} ms)"
+    c = position.controller
     robot = getattr(c, "robot", None)
     if c is not None and robot is not None:
         text += (f", in step() of control system {type(c).__name__} of robot"

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Mapping, Sequence
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from tbsim import jmath
 from tbsim.errors import SourcePos, TbsimError
@@ -38,6 +38,17 @@ class BadStepStatus(ValueError):
 
     def __init__(self, status: object) -> None:
         super().__init__(f"step() returned {_short_repr(status)}; it must return OK (0), ERROR (1) or DONE (2)")
+
+
+class StepPosition(NamedTuple):
+    """Where a run was when something outside the kernel stopped it (Ctrl-C, ``--wall-limit``):
+    set as ``exc.tbsim_position`` on the exception, since a compiled kernel's frames keep no locals."""
+
+    steps: int
+    #: simulated time (ms) of the step that was running
+    sim_time: int
+    #: the control system whose step() was running, or None (between them, or in the physics)
+    controller: Any
 
 
 def _short_repr(value: object) -> str:
@@ -264,6 +275,12 @@ class Kernel:
             self._t_next = t + dt
             if c is not None:
                 raise self._controller_error(c, exc, "step") from exc
+            raise
+        except BaseException as exc:  # KeyboardInterrupt, --wall-limit's stop: say where it struck
+            self.steps = steps
+            self.sim_time = t
+            self._t_next = t + dt
+            exc.tbsim_position = StepPosition(steps, t, c)  # type: ignore[attr-defined]
             raise
         self.steps = steps
         if ended:
