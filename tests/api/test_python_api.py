@@ -52,7 +52,7 @@ def test_a_kernel_steps_then_runs_to_the_end_of_the_same_game():
 def test_run_takes_the_cli_settings_as_keywords_and_matches_the_cli(tmp_path):
     result = tbsim.run(STOCK, seed=5, timeout=20000, west="BasicTeam", east="BasicTeam",
                        math="fast", options={"unused": True})
-    proc = subprocess.run([sys.executable, "-m", "tbsim", "run", str(STOCK), "--json", "--seed", "5",
+    proc = subprocess.run([sys.executable, "-P", "-m", "tbsim", "run", str(STOCK), "--json", "--seed", "5",
                            "--timeout", "20000", "--fast", "--set", "unused=true"],
                           capture_output=True, text=True, cwd=ROOT)
     assert proc.returncode == 0, proc.stderr

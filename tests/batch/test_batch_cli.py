@@ -73,7 +73,7 @@ def test_sigkill_then_resume(tmp_path):
     and the rest unplayed (no race with a fast machine); the resumed run plays only 3-6."""
     out = tmp_path / "k.csv"
     gate = tmp_path / "gate"
-    cmd = [sys.executable, "-m", "tbsim", "batch", ROBOCUP, "--seeds", "1-6", "--west", "GateTeam",
+    cmd = [sys.executable, "-P", "-m", "tbsim", "batch", ROBOCUP, "--seeds", "1-6", "--west", "GateTeam",
            "--east", "BasicTeam", "--timeout", "30000", "--path", gate_team_dir(tmp_path, gate),
            "--jobs", "2", "--out", str(out)]
     log = tmp_path / "first-run.log"

@@ -176,7 +176,7 @@ def test_bad_input(name: str, inputs: Path) -> None:
         argv.append(a)
     env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}  # view must fail before any window
     env["PYTHONPATH"] = str(REPO) + os.pathsep + env.get("PYTHONPATH", "")
-    proc = subprocess.run([sys.executable, "-m", "tbsim", *argv], capture_output=True, text=True,
+    proc = subprocess.run([sys.executable, "-P", "-m", "tbsim", *argv], capture_output=True, text=True,
                           cwd=inputs, env=env, timeout=300)
     report = proc.stdout if case.stream == "stdout" else proc.stderr
     assert proc.returncode == case.status, (proc.returncode, proc.stderr)
@@ -201,7 +201,7 @@ def test_batch_warns_once_about_an_option_nothing_reads(inputs: Path) -> None:
     """A misspelt --set key in a batch: one warning with a did-you-mean, and the games still play
     (nothing a user wrote is silently dropped, and nothing stops for a key a class may not declare)."""
     done = subprocess.run(
-        [sys.executable, "-m", "tbsim", "batch", str(SHOOTING), "--seeds", "1-2", "--timeout", "100",
+        [sys.executable, "-P", "-m", "tbsim", "batch", str(SHOOTING), "--seeds", "1-2", "--timeout", "100",
          "--set", "alpah=0.1", "--out", str(inputs / "typo.csv")],
         capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr

@@ -89,7 +89,7 @@ def test_options_reach_the_reader(tmp_path: Path, capsys) -> None:
 
 def test_no_traceback_from_the_real_command(files) -> None:
     proc = subprocess.run(
-        [sys.executable, "-m", "tbsim", "check", str(files["dir"]), str(files["binary"])],
+        [sys.executable, "-P", "-m", "tbsim", "check", str(files["dir"]), str(files["binary"])],
         capture_output=True,
         text=True,
         cwd=REPO,

@@ -67,5 +67,5 @@ def cli(*args: str) -> tuple[int, str, str]:
 
 def cli_process(*args: str, timeout: float = 120) -> subprocess.CompletedProcess[str]:
     """tbsim in a child process (for what could end or hang the process)."""
-    return subprocess.run([sys.executable, "-m", "tbsim", *args], capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-P", "-m", "tbsim", *args], capture_output=True, text=True,
                           cwd=ROOT, timeout=timeout)

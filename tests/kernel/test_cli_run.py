@@ -12,7 +12,7 @@ STOCK = ROOT / "descriptions" / "robocup.dsc"
 
 
 def tbsim(*args, **kw):
-    return subprocess.run([sys.executable, "-m", "tbsim", *map(str, args)], capture_output=True,
+    return subprocess.run([sys.executable, "-P", "-m", "tbsim", *map(str, args)], capture_output=True,
                           text=True, cwd=ROOT, **kw)
 
 
@@ -85,7 +85,7 @@ def test_a_closed_pipe_ends_the_command_quietly():
     """``tbsim check --json ... | head -1``: the reader goes away; no "Broken pipe" error, no
     traceback, and the status of a Unix tool killed by SIGPIPE (128 + 13). The output (far more
     than a pipe holds) cannot all be written before the reader closes."""
-    proc = subprocess.Popen([sys.executable, "-m", "tbsim", "check", "--json", *[str(STOCK)] * 12],
+    proc = subprocess.Popen([sys.executable, "-P", "-m", "tbsim", "check", "--json", *[str(STOCK)] * 12],
                             cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     proc.stdout.close()
     err = proc.stderr.read()

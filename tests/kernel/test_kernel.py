@@ -186,7 +186,7 @@ def test_soccer_robots_need_a_ball():
 
 
 def test_same_seed_gives_byte_identical_json_in_separate_processes():
-    cmd = [sys.executable, "-m", "tbsim", "run", str(STOCK), "--json", "--timeout", "30000"]
+    cmd = [sys.executable, "-P", "-m", "tbsim", "run", str(STOCK), "--json", "--timeout", "30000"]
     a = subprocess.run(cmd, capture_output=True, cwd=ROOT, check=True).stdout
     b = subprocess.run(cmd, capture_output=True, cwd=ROOT, check=True).stdout
     assert a == b and b"\"steps\": 601" in a
@@ -203,7 +203,7 @@ def test_controller_error_exit_status_via_cli(tmp_path):
     path = tmp_path / "crash.dsc"
     path.write_text(text)
     proc = subprocess.run(
-        [sys.executable, "-m", "tbsim", "run", str(path), "--path", str(tmp_path)],
+        [sys.executable, "-P", "-m", "tbsim", "run", str(path), "--path", str(tmp_path)],
         capture_output=True, text=True, cwd=ROOT,
     )
     assert proc.returncode == 1

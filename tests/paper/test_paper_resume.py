@@ -18,7 +18,7 @@ ONLY = "fig6,ext_fig11,sens_*"
 
 
 def _command(out: Path, *extra: str) -> list[str]:
-    return [sys.executable, "-m", "tbsim", "experiment", "paper", "--profile", "smoke",
+    return [sys.executable, "-P", "-m", "tbsim", "experiment", "paper", "--profile", "smoke",
             "--only", ONLY, "--jobs", "2", "--out", str(out), *extra]
 
 

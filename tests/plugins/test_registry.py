@@ -57,7 +57,7 @@ def _scene_with_team(tmp_path: Path, team: str) -> Path:
 def test_os_system_in_a_robot_line_fails_cleanly(tmp_path):
     path = _scene_with_team(tmp_path, "os.system")
     proc = subprocess.run(
-        [sys.executable, "-m", "tbsim", "run", str(path), "--timeout", "100"],
+        [sys.executable, "-P", "-m", "tbsim", "run", str(path), "--timeout", "100"],
         capture_output=True, text=True, cwd=ROOT,
     )
     assert proc.returncode == 2
@@ -129,7 +129,7 @@ def _run_with(site, *args, env_extra=None):
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(site), str(ROOT)]))
     env.pop("TBSIM_DISABLE_PLUGIN_AUTOLOAD", None)
     env.update(env_extra or {})
-    return subprocess.run([sys.executable, "-m", "tbsim", *args], capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-P", "-m", "tbsim", *args], capture_output=True, text=True,
                           cwd=ROOT, env=env)
 
 
@@ -173,7 +173,7 @@ def test_observer_hooks_fire_in_order():
 
 
 def test_plugins_command_lists_names_kinds_and_origins():
-    proc = subprocess.run([sys.executable, "-m", "tbsim", "plugins"], capture_output=True, text=True, cwd=ROOT)
+    proc = subprocess.run([sys.executable, "-P", "-m", "tbsim", "plugins"], capture_output=True, text=True, cwd=ROOT)
     assert proc.returncode == 0
     assert any(line.split()[:2] == ["control", "SchemaDemo"] for line in proc.stdout.splitlines())
 

@@ -48,7 +48,7 @@ def test_a_module_named_in_a_robot_line_is_never_imported(side_effect_module, tm
     scene.write_text(STOCK.read_text(encoding="latin-1").replace("AIKHomoG", name, 1), encoding="latin-1")
     argv = [a.replace("OUT", str(tmp_path / "b.csv")) for a in command]
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(site), str(REPO)]))
-    proc = subprocess.run([sys.executable, "-m", "tbsim", argv[0], str(scene), *argv[1:]], cwd=site,
+    proc = subprocess.run([sys.executable, "-P", "-m", "tbsim", argv[0], str(scene), *argv[1:]], cwd=site,
                           env=env, capture_output=True, text=True, timeout=300)
     assert not marker.exists(), f"{name!r} was imported by tbsim {argv[0]}"
     assert proc.returncode == 2, proc.stderr

@@ -39,7 +39,7 @@ def _tbsim(tmp_path: Path, *args: str) -> subprocess.CompletedProcess[str]:
     teams.mkdir(exist_ok=True)
     (teams / "ProbeTeam.py").write_text(PROBE_TEAM)
     env = dict(os.environ, PYTHONPATH=str(REPO))
-    return subprocess.run([sys.executable, "-m", "tbsim", *args, "--path", str(teams)], cwd=tmp_path,
+    return subprocess.run([sys.executable, "-P", "-m", "tbsim", *args, "--path", str(teams)], cwd=tmp_path,
                           env=env, capture_output=True, text=True, timeout=600)
 
 

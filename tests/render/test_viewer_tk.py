@@ -224,7 +224,7 @@ def test_cli_view_closes_on_ctrl_q(xdisplay, small_scene):
     if shutil.which("xdotool") is None:
         pytest.skip("xdotool is not installed")
     env = dict(os.environ, PYTHONPATH=str(REPO))
-    proc = subprocess.Popen([sys.executable, "-m", "tbsim", "view", small_scene(), "--start"],
+    proc = subprocess.Popen([sys.executable, "-P", "-m", "tbsim", "view", small_scene(), "--start"],
                             env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         windows: list[str] = []
@@ -249,7 +249,7 @@ def test_cli_view_closes_on_ctrl_q(xdisplay, small_scene):
 def test_no_display_is_a_clear_error(small_scene, command):
     env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
     env["PYTHONPATH"] = str(REPO)
-    argv = [sys.executable, "-m", "tbsim", command[0], small_scene(), *command[1:]]
+    argv = [sys.executable, "-P", "-m", "tbsim", command[0], small_scene(), *command[1:]]
     res = subprocess.run(argv, env=env, capture_output=True, text=True, timeout=60)
     assert res.returncode == 2
     assert "cannot open the viewer window" in res.stderr

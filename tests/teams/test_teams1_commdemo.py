@@ -80,7 +80,7 @@ def test_stock_commdemo_matches_java_for_500_steps():
 @needs_commteam
 def test_stock_commdemo_runs_from_the_command_line():
     proc = subprocess.run(
-        [sys.executable, "-m", "tbsim", "run", str(COMMDEMO), "--timeout", "5000"],
+        [sys.executable, "-P", "-m", "tbsim", "run", str(COMMDEMO), "--timeout", "5000"],
         capture_output=True, text=True, cwd=ROOT,
     )
     assert proc.returncode == 0, proc.stderr
