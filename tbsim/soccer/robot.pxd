@@ -15,6 +15,8 @@ cpdef Vec2 _vector(double x, double y)
 
 cdef class SocSmallBody(SocSmallSensors):
     cdef public object num, time, display_string
+    # the rest of its state too: with no instance __dict__, a method look-up skips the dict
+    cdef public object world, dictionary, transceiver, trail, _player_number
     cdef public double desired_heading, desired_speed, base_speed
     cdef public double vx, vy, vt, vr
     cdef public long long _steer_version, _vkey_version, _vkey_dt
