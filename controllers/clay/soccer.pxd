@@ -4,18 +4,21 @@ cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_
 cimport cython
 cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2
+from tbsim.soccer.sensors cimport SocSmallSensors
 from tbsim.controllers.clay.node cimport BooleanNode, VectorNode
 
 cdef double _BEHIND_MARGIN
 
 cdef class v_SweetSpot_r(VectorNode):
-    cdef public object robot, lasttime
+    cdef public SocSmallSensors robot
+    cdef public object lasttime
     cdef public Vec2 last
     @cython.locals(ball=Vec2, goal=Vec2, bx=double, by=double, x=double, y=double, heading=double,
-                   r=double, spot=Vec2)
+                   r=double, spot=Vec2, robot=SocSmallSensors)
     cpdef value(self, t)
 
 cdef class b_BehindBall_r(BooleanNode):
-    cdef public object robot, lasttime, val
-    @cython.locals(bx=double, gx=double, ball=Vec2, goal=Vec2)
+    cdef public SocSmallSensors robot
+    cdef public object lasttime, val
+    @cython.locals(bx=double, gx=double, ball=Vec2, goal=Vec2, robot=SocSmallSensors)
     cpdef value(self, t)

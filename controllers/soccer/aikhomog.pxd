@@ -4,6 +4,7 @@ cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_
 cimport cython
 cimport libc.math as math
 from tbsim.geometry.vec2 cimport Vec2
+from tbsim.soccer.robot cimport SocSmallBody
 from tbsim.controllers.soccer.aik_obstacles cimport angle_a, free_direction, obstacle_list_text
 from tbsim.controllers.soccer.jsemantics cimport acos, ieee_div, java_int, rad_to_deg_int
 
@@ -25,5 +26,5 @@ cpdef str _free_direction_text(double goal_t, list obstacles, double heading)
 @cython.locals(ball=Vec2, mates=list, pos=Vec2, fx=double, fy=double, f=Vec2, heading=double,
                opponents=list, oppgoal=Vec2, fgd=Vec2, obstacles=list, shown_t=double, aim=Vec2,
                target=Vec2)
-cpdef int _step(object robot, bint west, double goalie_x, Vec2 offpos1, Vec2 offpos2,
+cpdef int _step(SocSmallBody robot, bint west, double goalie_x, Vec2 offpos1, Vec2 offpos2,
                 double forward_angle) except? -1

@@ -101,7 +101,8 @@ class AIKHomoG(ControlSystem):
 
 def _step(robot: Any, west: bool, goalie_x: float, offpos1: Vec2, offpos2: Vec2,
           forward_angle: float) -> int:
-    """AIKHomoG.step (a function, so that the compiled build types its vectors)."""
+    """AIKHomoG.step (a function, so that the compiled build types the robot and its vectors:
+    the sensor calls are then C calls; the robot must be a SocSmallSim there)."""
     ts = robot.get_time()
     ball = robot.get_ball(ts)
     mates = robot.get_teammates(ts)

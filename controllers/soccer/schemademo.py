@@ -99,7 +99,8 @@ class SchemaDemo(ControlSystem):
 
 
 def _step(robot: Any, steering: Node, can_kick: Node, state: Node, is_goalie: bool) -> int:
-    """SchemaDemo.step (a function, so that the compiled build types the nodes and the result)."""
+    """SchemaDemo.step (a function, so that the compiled build types the robot, the nodes and the
+    result: their calls are then C calls; the robot must be a SocSmallSim there)."""
     ts = robot.get_time()
     res = steering.value(ts)
     if res.r > 1.0:

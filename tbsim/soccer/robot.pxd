@@ -35,3 +35,10 @@ cdef class SocSmallBody(SocSmallSensors):
                    field_x=double, field_y=double, pushables=list, centre_closest=list,
                    i=Py_ssize_t)
     cpdef step(self, dt_ms, world)
+    # the SocSmall API that the compiled stock teams call: C methods when the robot is typed
+    cpdef get_time(self)
+    cpdef Vec2 get_position(self, t=*)
+    cpdef set_display_string(self, s)
+    cpdef set_speed(self, t, double speed)
+    cpdef set_steer_heading(self, t, double heading)
+    cpdef kick(self, t)

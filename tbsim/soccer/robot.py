@@ -347,11 +347,12 @@ class SocSmallSim(RobotCommon, CircularBody, SocSmallBody):
     #: reads no dictionary / --set option (see tbsim.plugins.options)
     declared_options = ()
 
-    # the accessors over SocSmallBody's C fields win over RobotCommon's generic ones
-    get_time = SocSmallBody.get_time
-    get_position = SocSmallBody.get_position
-    set_display_string = SocSmallBody.set_display_string
-    set_speed = SocSmallBody.set_speed
+    # SocSmallBody's accessors over C fields win over RobotCommon's generic ones (taken from the
+    # class dict: compiled, they are C methods, which a class body cannot name directly)
+    get_time = SocSmallBody.__dict__["get_time"]
+    get_position = SocSmallBody.__dict__["get_position"]
+    set_display_string = SocSmallBody.__dict__["set_display_string"]
+    set_speed = SocSmallBody.__dict__["set_speed"]
 
     is_obstacle = True
     is_robot = True

@@ -20,6 +20,8 @@ cdef class SocSmallSensors(SimulatedObject):
     cdef Vec2 _towards(self, double tx, double ty)
     @cython.locals(ball=SimulatedObject)
     cpdef get_ball(self, t=*)
+    cpdef Vec2 get_our_goal(self, t=*)
+    cpdef Vec2 get_opponents_goal(self, t=*)
     @cython.locals(px=double, py=double, rng=double, radius=double, out=list, o=SimulatedObject,
                    ox=double, oy=double, dx=double, dy=double, dr=double, t=double, nr=double,
                    cx=double, cy=double, v=Vec2)

@@ -13,6 +13,7 @@ from math import sqrt
 from tbsim import jmath as jm
 from tbsim.geometry.units import clip_rad
 from tbsim.geometry.vec2 import Vec2
+from tbsim.soccer.robot import SocSmallSim
 
 RADIUS = 0.06
 GOAL_X = 1.37
@@ -60,8 +61,12 @@ def stock_world(ball: tuple[float, float] = (0.0, 0.0)) -> FakeWorld:
     return world
 
 
-class FakeRobot:
-    """The SocSmall API over a FakeWorld; actuator calls are recorded in ``commands``."""
+class FakeRobot(SocSmallSim):
+    """The SocSmall API over a FakeWorld; actuator calls are recorded in ``commands``.
+
+    A SocSmallSim subclass that overrides every method the teams call: the compiled stock teams
+    type their robot as the compiled SocSmall robot (and call these overrides through it).
+    """
 
     RADIUS = RADIUS
     MAX_TRANSLATION = 0.3
