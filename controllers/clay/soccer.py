@@ -2,9 +2,9 @@
 
 The pass-through nodes (ball, goals, teammates, opponents, can-kick) have no cache of their own:
 each ``value(t)`` is one sensor call on the robot, so they return whatever the robot returns (fresh
-vectors, except ``get_opponents``, which hands out the robot's cached list itself). Their ``value``
-is the robot's bound sensor method itself (an instance slot that shadows the class method), so an
-evaluation costs exactly the sensor call and no extra Python frame.
+vectors, except ``get_opponents``, which hands out the robot's cached list itself). In the compiled
+build they are extension types whose robot is the compiled SocSmall robot, so a combinator's
+evaluation of one is two C calls.
 
 ``v_SweetSpot_r``, ``b_BehindBall_r``, ``b_And_bb`` and ``b_Shorter_vv`` lived next to the teams
 in TeamBots (stock-teams §6.2). Their caches start at 0 and refresh when ``t`` is later or −1, so
@@ -31,61 +31,73 @@ _BEHIND_MARGIN = 0.06 / 2
 class v_Ball_r(VectorNode):
     """Egocentric vector to the ball centre (one ``get_ball`` call per evaluation)."""
 
-    __slots__ = ("robot", "value")
+    __slots__ = ("robot",)
 
     def __init__(self, robot: Any) -> None:
         self.robot = robot
-        self.value = robot.get_ball
+
+    def value(self, t: int) -> Vec2:
+        return self.robot.get_ball(t)
 
 
 class v_OurGoal_r(VectorNode):
     """Egocentric vector to the centre of the goal we defend."""
 
-    __slots__ = ("robot", "value")
+    __slots__ = ("robot",)
 
     def __init__(self, robot: Any) -> None:
         self.robot = robot
-        self.value = robot.get_our_goal
+
+    def value(self, t: int) -> Vec2:
+        return self.robot.get_our_goal(t)
 
 
 class v_TheirGoal_r(VectorNode):
     """Egocentric vector to the centre of the goal we attack."""
 
-    __slots__ = ("robot", "value")
+    __slots__ = ("robot",)
 
     def __init__(self, robot: Any) -> None:
         self.robot = robot
-        self.value = robot.get_opponents_goal
+
+    def value(self, t: int) -> Vec2:
+        return self.robot.get_opponents_goal(t)
 
 
 class va_Teammates_r(VectorArrayNode):
     """Surface-point vectors to the teammates (the robot's fresh copies)."""
 
-    __slots__ = ("robot", "value")
+    __slots__ = ("robot",)
 
     def __init__(self, robot: Any) -> None:
         self.robot = robot
-        self.value = robot.get_teammates
+
+    def value(self, t: int) -> list[Vec2]:
+        return self.robot.get_teammates(t)
 
 
 class va_Opponents_r(VectorArrayNode):
     """Surface-point vectors to the opponents (the robot's shared cached list)."""
 
-    __slots__ = ("robot", "value")
+    __slots__ = ("robot",)
 
     def __init__(self, robot: Any) -> None:
         self.robot = robot
-        self.value = robot.get_opponents
+
+    def value(self, t: int) -> list[Vec2]:
+        return self.robot.get_opponents(t)
 
 
 class b_CanKick_r(BooleanNode):
     """Whether the ball is in the kicker now (one ``can_kick`` call per evaluation)."""
 
-    __slots__ = ("robot", "value")
+    __slots__ = ("robot",)
 
     def __init__(self, robot: Any) -> None:
         self.robot = robot
-        self.value = robot.can_kick
+
+    def value(self, t: int) -> bool:
+        return self.robot.can_kick(t)
 
 
 class v_SweetSpot_r(VectorNode):
