@@ -23,8 +23,8 @@ cpdef list_add(list obstacles, Obstacle o)
                h2=double, wide=double, pi=double, o=Obstacle)
 cpdef Obstacle new_obstacle(Vec2 g, Vec2 p)
 @cython.locals(obstacles=list, gx=double, gy=double, gr=double, near_r=double, q=Vec2, p=Vec2,
-               pr=double, dx=double, dy=double, heading=double, first=Obstacle, radius=double,
-               near=double)
+               pr=double, dx=double, dy=double, heading=double, first=Obstacle, last=Obstacle,
+               radius=double, near=double)
 cpdef tuple free_direction(Vec2 goal, double rng, list opponents, list mates)
 @cython.locals(parts=list, o=Obstacle)
 cpdef str obstacle_list_text(list obstacles)

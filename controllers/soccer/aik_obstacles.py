@@ -205,7 +205,8 @@ def free_direction(
     heading = goal.t
     if obstacles:
         first = obstacles[0]
-        if obscures(first.left, obstacles[-1].right, heading) and obscures(
+        last = obstacles[-1]
+        if obscures(first.left, last.right, heading) and obscures(
             first.left, first.right, heading
         ):
             if angle_a(heading, first.left) < angle_a(first.right, heading):
