@@ -1,9 +1,7 @@
 # Static types for the compiled build of node.py: Clay's node bases as extension types, so that
 # the cache test and the rebuilt vector of every evaluation run in C. Python nodes subclass them.
-cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_jm_api.h)
 cimport cython
-cimport libc.math as math
-from tbsim.geometry.vec2 cimport Vec2
+from tbsim.geometry.vec2 cimport Vec2, vector
 
 cdef class Node:
     cpdef value(self, t)
@@ -14,7 +12,7 @@ cdef class VectorNode(Node):
 cdef class CachedVectorNode(VectorNode):
     cdef public object lasttime
     cdef public Vec2 last
-    @cython.locals(last=Vec2, x=double, y=double, v=Vec2)
+    @cython.locals(last=Vec2)
     cpdef value(self, t)
     cpdef update(self, t)
 

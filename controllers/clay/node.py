@@ -22,10 +22,7 @@ them in ``embedded`` (Clay's fixed arrays of 20 slots; an empty slot is ``None``
 
 from __future__ import annotations
 
-import math
-
-from tbsim import jmath as jm
-from tbsim.geometry.vec2 import Vec2
+from tbsim.geometry.vec2 import Vec2, vector
 
 #: Number of slots in Clay's ``embedded`` arrays (v_StaticWeightedSum_va, v_Select_vai, i_Merge_ba).
 MAX_EMBEDDED = 20
@@ -68,16 +65,8 @@ class CachedVectorNode(VectorNode):
             if t > 0:
                 self.lasttime = t
             self.update(t)
-        # Vec2(last.x, last.y), built inline (every node of a graph passes through here each step)
         last = self.last
-        x = last.x
-        y = last.y
-        v = Vec2.__new__(Vec2)
-        v.x = x
-        v.y = y
-        v.t = jm.atan2(y, x)
-        v.r = math.sqrt(x * x + y * y)
-        return v
+        return vector(last.x, last.y)  # Vec2(last.x, last.y)
 
     def update(self, t: int) -> None:
         """Recompute ``self.last`` for time stamp ``t`` (called only when the cache is stale)."""

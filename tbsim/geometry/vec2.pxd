@@ -2,6 +2,7 @@
 # extension type whose four fields are C doubles, readable and writable from Python as before.
 cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_jm_api.h)
 cimport cython
+cimport libc.math as math  # math.sqrt as C's sqrt (correctly rounded, as Python's)
 
 cdef class Vec2:
     cdef public double x, y, t, r
@@ -14,3 +15,6 @@ cdef class Vec2:
     cpdef sett(self, double t)
     cpdef setr(self, double r)
     cpdef rotate(self, double a)
+
+@cython.locals(v=Vec2)
+cpdef Vec2 vector(double x, double y)

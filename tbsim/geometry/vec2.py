@@ -15,7 +15,7 @@ Angles come from :mod:`tbsim.jmath`, so the exact (fdlibm) mode reaches every te
 
 from __future__ import annotations
 
-from math import sqrt
+import math
 
 from tbsim import jmath as jm
 from tbsim.geometry.units import REDUCE_FROM, reduce_loop
@@ -36,7 +36,7 @@ class Vec2:
         self.x = x
         self.y = y
         self.t = jm.atan2(y, x)
-        self.r = sqrt(x * x + y * y)
+        self.r = math.sqrt(x * x + y * y)
 
     @classmethod
     def raw(cls, x: float, y: float, t: float, r: float) -> "Vec2":
@@ -62,28 +62,28 @@ class Vec2:
     def setx(self, x: float) -> None:
         self.x = x
         y = self.y
-        r = self.r = sqrt(x * x + y * y)
+        r = self.r = math.sqrt(x * x + y * y)
         if r > 0.0:
             self.t = jm.atan2(y, x)
 
     def sety(self, y: float) -> None:
         self.y = y
         x = self.x
-        r = self.r = sqrt(x * x + y * y)
+        r = self.r = math.sqrt(x * x + y * y)
         if r > 0.0:
             self.t = jm.atan2(y, x)
 
     def add(self, other: "Vec2") -> None:
         x = self.x = self.x + other.x
         y = self.y = self.y + other.y
-        r = self.r = sqrt(x * x + y * y)
+        r = self.r = math.sqrt(x * x + y * y)
         if r > 0.0:
             self.t = jm.atan2(y, x)
 
     def sub(self, other: "Vec2") -> None:
         x = self.x = self.x - other.x
         y = self.y = self.y - other.y
-        r = self.r = sqrt(x * x + y * y)
+        r = self.r = math.sqrt(x * x + y * y)
         if r > 0.0:
             self.t = jm.atan2(y, x)
 
@@ -139,3 +139,14 @@ class Vec2:
 def _jd(v: float) -> str:
     """Roughly Java's Double.toString (for display only)."""
     return repr(float(v))
+
+
+def vector(x: float, y: float) -> Vec2:
+    """``Vec2(x, y)``, the same four fields, built without a Python call when a compiled caller
+    calls it (the robot's position, every evaluation of a cached Clay node)."""
+    v = Vec2.__new__(Vec2)
+    v.x = x
+    v.y = y
+    v.t = jm.atan2(y, x)
+    v.r = math.sqrt(x * x + y * y)
+    return v

@@ -13,7 +13,7 @@ cdef class GolfBallCore(SimulatedObject):
     cdef public int state
     cdef public object west_score, east_score, pushes, rando
     cdef public double shotclock, avg
-    cdef public list goals, _obstacles, _circular
+    cdef public list goals, _obstacles
 
     cpdef bint play_ball(self)
     cpdef bint west_kick_off(self)
@@ -28,8 +28,7 @@ cdef class GolfBallCore(SimulatedObject):
     cdef _reset_to_centre(self)
     @cython.locals(lx=double, ly=double, dt=double, vx=double, vy=double, mvx=double, mvy=double,
                    mt=double, mr=double, R=double, ppx=double, ppy=double, o=SimulatedObject,
-                   dx=double, dy=double, n=double, speed=double, x=double, obstacles=list,
-                   circular=list, i=Py_ssize_t)
+                   dx=double, dy=double, n=double, speed=double, x=double, circular=bint)
     cpdef step(self, dt_ms, world)
     @cython.locals(vt=double)
     cdef _set_speed(self, double speed)

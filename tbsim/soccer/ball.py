@@ -167,11 +167,8 @@ class GolfBallCore(SimulatedObject):
         ppx = self.x + mvx
         ppy = self.y + mvy
         # Obstacles: the first one whose closest point from the centre has length <= 0.
-        obstacles = self._obstacles
-        circular = self._circular
-        for i in range(len(obstacles)):
-            o = obstacles[i]
-            if circular[i]:  # inlined closest_dist: max(0, dist - r) <= 0
+        for o, circular in self._obstacles:
+            if circular:  # inlined closest_dist: max(0, dist - r) <= 0
                 dx = o.x - ppx
                 dy = o.y - ppy
                 if math.sqrt(dx * dx + dy * dy) > o.radius:
@@ -235,9 +232,9 @@ class GolfBallCore(SimulatedObject):
 
     def bind(self, world: "World") -> None:
         """Remember the obstacles to bounce off (every obstacle but the ball, file order)."""
-        self._obstacles = [o for o in world.objects if o.is_obstacle and o is not self]
-        #: each obstacle's ``circular`` flag, read once here rather than on every step
-        self._circular = [bool(getattr(o, "circular", False)) for o in self._obstacles]
+        #: (obstacle, its ``circular`` flag read once), in file order
+        self._obstacles = [(o, bool(getattr(o, "circular", False))) for o in world.objects
+                           if o.is_obstacle and o is not self]
 
     # -- drawing ---------------------------------------------------------------------------
     def draw(self, canvas) -> None:  # type: ignore[no-untyped-def]

@@ -3,15 +3,13 @@
 cimport tbsim.jmath.cjm as jm  # jm.sin/cos/atan2/acos as C calls (tbsim/jmath/_jm_api.h)
 cimport cython
 cimport libc.math as math
-from tbsim.geometry.vec2 cimport Vec2
+from tbsim.geometry.vec2 cimport Vec2, vector
 from tbsim.objects.base cimport SimulatedObject
 from tbsim.soccer.sensors cimport SocSmallSensors
 from tbsim.objects.robot cimport clip_speed
 from tbsim.geometry.units cimport clip_heading
 
 cpdef bint _zero_move_changes_bits(double x, double mvx, double y, double mvy)
-@cython.locals(v=Vec2)
-cpdef Vec2 _vector(double x, double y)
 
 cdef class SocSmallBody(SocSmallSensors):
     cdef public object num, time, display_string
@@ -23,7 +21,7 @@ cdef class SocSmallBody(SocSmallSensors):
     cdef public double _vkey_speed
     cdef double _cvx, _cvy, _cvt, _cvr, _cmvx, _cmvy
     cdef public bint _steer_synced
-    cdef public list _circles, _others, _pushables, _centre_closest
+    cdef public list _circles, _others, _pushables
 
     @cython.locals(t=double, r=double)
     cdef _sett_steer(self, double t)
@@ -32,8 +30,7 @@ cdef class SocSmallBody(SocSmallSensors):
                    mvy=double, mt=double, mr=double, x=double, y=double, ppx=double, ppy=double,
                    ok=bint, o=SimulatedObject, dx=double, dy=double, d=double, r=double,
                    sx=double, sy=double, pi=double, pi2=double, max_steer=double, radius=double,
-                   field_x=double, field_y=double, pushables=list, centre_closest=list,
-                   i=Py_ssize_t)
+                   field_x=double, field_y=double, centre_closest=bint)
     cpdef step(self, dt_ms, world)
     # the SocSmall API that the compiled stock teams call: C methods when the robot is typed
     cpdef get_time(self)

@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 from tbsim import jmath as jm
 from tbsim.communication import Transceiver
 from tbsim.geometry.units import PI, PI2, clip_heading
-from tbsim.geometry.vec2 import Vec2
+from tbsim.geometry.vec2 import Vec2, vector
 from tbsim.objects.base import CircularBody
 from tbsim.objects.robot import RobotCommon, clip_speed
 from tbsim.soccer.ball import PLAY
@@ -44,16 +44,6 @@ def _zero_move_changes_bits(x: float, mvx: float, y: float, mvy: float) -> bool:
     return (x == 0.0 and math.copysign(1.0, x) != math.copysign(1.0, x + mvx)) or (
         y == 0.0 and math.copysign(1.0, y) != math.copysign(1.0, y + mvy)
     )
-
-
-def _vector(x: float, y: float) -> Vec2:
-    """``Vec2(x, y)``, the same four fields, built without a Python call when compiled."""
-    v = Vec2.__new__(Vec2)
-    v.x = x
-    v.y = y
-    v.t = jm.atan2(y, x)
-    v.r = math.sqrt(x * x + y * y)
-    return v
 
 
 class SocSmallBody(SocSmallSensors):
@@ -118,9 +108,9 @@ class SocSmallBody(SocSmallSensors):
         self._obstacles = [o for o in world.objects if o.is_obstacle and o is not self]
         self._circles = [o for o in self._obstacles if getattr(o, "circular", False)]
         self._others = [o for o in self._obstacles if not getattr(o, "circular", False)]
-        self._pushables = [o for o in world.objects if o.is_pushable and o is not self]
-        #: each pushable's ``centre_closest`` flag, read once here rather than on every step
-        self._centre_closest = [bool(getattr(o, "centre_closest", False)) for o in self._pushables]
+        #: (pushable, its ``centre_closest`` flag read once), as the forage robot keeps them
+        self._pushables = [(o, bool(getattr(o, "centre_closest", False))) for o in world.objects
+                           if o.is_pushable and o is not self]
         robots = [o for o in world.objects if o.is_robot]
         team = [r for r in robots if r.vision_class == self.vision_class]
         self._player_number = self.id % len(team) if team else 0
@@ -254,11 +244,8 @@ class SocSmallBody(SocSmallSensors):
                 self.x = ppx
                 self.y = ppy
         # Push what is in reach of the tentative position (for the ball: its centre).
-        pushables = self._pushables
-        centre_closest = self._centre_closest
-        for i in range(len(pushables)):
-            o = pushables[i]
-            if centre_closest[i]:  # the ball: closest point is its centre (inlined)
+        for o, centre_closest in self._pushables:
+            if centre_closest:  # the ball: closest point is its centre (inlined)
                 dx = o.x - ppx
                 dy = o.y - ppy
                 if not math.sqrt(dx * dx + dy * dy) < radius:
@@ -288,7 +275,7 @@ class SocSmallBody(SocSmallSensors):
 
     def get_position(self, t: int = -1) -> Vec2:
         """Absolute position (a new vector)."""
-        return _vector(self.x, self.y)
+        return vector(self.x, self.y)
 
     def set_display_string(self, s: str) -> None:
         """Text shown next to the robot when view_robot_state is on."""
