@@ -62,7 +62,7 @@ def stock_world(ball: tuple[float, float] = (0.0, 0.0)) -> FakeWorld:
 
 
 class FakeRobot(SocSmallSim):
-    """The SocSmall API over a FakeWorld; actuator calls are recorded in ``commands``.
+    """The SocSmall API over a FakeWorld; every sensor and actuator call is recorded in ``calls``.
 
     A SocSmallSim subclass that overrides every method the teams call: the compiled stock teams
     type their robot as the compiled SocSmall robot (and call these overrides through it).
