@@ -269,18 +269,14 @@ class Kernel:
                 t += dt
         except TbsimError:
             raise
-        except (Exception, SystemExit) as exc:
+        except BaseException as exc:
             self.steps = steps
             self.sim_time = t
             self._t_next = t + dt
-            if c is not None:
+            if not isinstance(exc, (Exception, SystemExit)):  # Ctrl-C, --wall-limit's stop
+                exc.tbsim_position = StepPosition(steps, t, c)  # type: ignore[attr-defined]
+            elif c is not None:
                 raise self._controller_error(c, exc, "step") from exc
-            raise
-        except BaseException as exc:  # KeyboardInterrupt, --wall-limit's stop: say where it struck
-            self.steps = steps
-            self.sim_time = t
-            self._t_next = t + dt
-            exc.tbsim_position = StepPosition(steps, t, c)  # type: ignore[attr-defined]
             raise
         self.steps = steps
         if ended:
